@@ -167,8 +167,17 @@ Scan scan(const Section& s, double T, IrregularFrequencyFix fix, int n = 2000) {
   const Environment env = water();
   const FrankSolver solver(s, segments(32, fix));
   Scan out;
+  // Uniform in u = ln(xi) + 0.45 xi (xi = omega^2 T/g): relative steps of 0.37 % at the
+  // low end, where the damping grows like a power of xi, and absolute steps of 0.006 at the
+  // high end, where the rectangle's b33 falls like exp(-2.2 xi). A geometric grid (0.24 %
+  // steps everywhere) gives 1.29 % between neighbours on that smooth exponential tail.
+  constexpr double c = 0.45;
+  const double u0 = std::log(0.05) + c * 0.05, u1 = std::log(6.0) + c * 6.0;
   for (int i = 0; i < n; ++i) {
-    const double kt = 0.05 * std::pow(6.0 / 0.05, static_cast<double>(i) / (n - 1));  // geometric in omega^2 T/g
+    const double u = u0 + (u1 - u0) * i / (n - 1);
+    double kt = std::exp(u);
+    for (int it = 0; it < 50 && std::abs(std::log(kt) + c * kt - u) > 1e-14; ++it)
+      kt -= (std::log(kt) + c * kt - u) / (1.0 / kt + c);  // Newton
     out.kt.push_back(kt);
     out.h.push_back(solver.solve(std::sqrt(kt * env.g / T), env));
   }
@@ -207,13 +216,12 @@ Jumps worst_jump(const Scan& s, int which, double scale) {
 
 }  // namespace
 
-// 2000 frequencies over omega^2 T/g in [0.05, 6] (geometric spacing: 0.24 % steps): with the
-// interior-waterline rows every coefficient is continuous, neighbours within 1 %; without
-// them the irregular frequencies (semicircle heave near omega^2 R/g = 1.8, sway 3.25;
-// rectangle B/T = 2 near 1.71 and 3.15) show as spikes. One smooth coefficient falls
-// faster than 1 % per 0.24 % step: the rectangle's b33 beyond omega^2 T/g ~ 2.4 (it decays
-// like exp(-2.5 omega^2 T/g)); there the test asks for no spike instead: the value within
-// 1 % of the line through its neighbours.
+// 2000 frequencies over omega^2 T/g in [0.05, 6] (spacing in scan() above): with the
+// interior-waterline rows every coefficient is continuous, neighbours within 1 % (measured
+// worst 0.97 %, the rectangle's b33 on its exponential tail and b44 at the low end), and no
+// value leaves the line through its neighbours by 1 %; without them the irregular
+// frequencies (semicircle heave near omega^2 R/g = 1.8, sway 3.25; rectangle B/T = 2 near
+// 1.71 and 3.15) show as spikes of 20-4000 %.
 TEST(Frank, NoIrregularFrequencySpikesInADenseScan) {
   const char* names[] = {"a22", "a33", "a44", "a24", "b22", "b33", "b44", "b24"};
   const Environment env = water();
@@ -234,10 +242,7 @@ TEST(Frank, NoIrregularFrequencySpikesInADenseScan) {
                   names[c], 100 * w.jump, w.where, 100 * w.spike, 100 * n.jump, n.where, 100 * n.spike);
       worst_without = std::max(worst_without, n.spike);
       EXPECT_LT(w.spike, 0.01) << shape.name << " " << names[c] << " at omega^2 T/g = " << w.spike_where;
-      if (!(std::string(shape.name).rfind("rectangle", 0) == 0 && c == 5))
-        EXPECT_LT(w.jump, 0.01) << shape.name << " " << names[c] << " at omega^2 T/g = " << w.where;
-      else
-        EXPECT_LT(w.jump, 0.015) << shape.name << " " << names[c] << " at omega^2 T/g = " << w.where;
+      EXPECT_LT(w.jump, 0.01) << shape.name << " " << names[c] << " at omega^2 T/g = " << w.where;
     }
     EXPECT_GT(worst_without, 0.1) << shape.name << ": the scan without the fix should show the irregular frequencies";
     double cond = 0.0;
