@@ -84,8 +84,8 @@ PanelCase read_panel_case(const offsets::Case& c) {
       // Use the planes the mesh has but its file did not declare.
       const MeshHydrostatics h0 = mesh_hydrostatics(in.mesh);
       const double tolerance = 1e-6 * std::max(1.0, h0.x_max - h0.x_min);
-      if (!in.mesh.symmetric_y) use_port_symmetry(in.mesh, tolerance);  // tries x = 0 too
-      else if (!in.mesh.symmetric_x) use_fore_aft_symmetry(in.mesh, tolerance);
+      if (!in.mesh.symmetric_y) use_port_symmetry(in.mesh, tolerance, &pc.warnings);  // tries x = 0 too
+      else if (!in.mesh.symmetric_x) use_fore_aft_symmetry(in.mesh, tolerance, &pc.warnings);
     }
     const MeshHydrostatics h = mesh_hydrostatics(in.mesh);
     const SourceLocation where = c.table.get_optional_table("hull")->where("draft");

@@ -407,17 +407,33 @@ bool keep_positive_side(std::vector<Panel>& list, int axis, double tolerance) {
 
 }  // namespace
 
-bool use_fore_aft_symmetry(Mesh& mesh, double tolerance) {
+namespace {
+
+// The lid halves with the body when its cells split cleanly at the plane; a lid with cells
+// across it (a mesh file's own lid, laid out without the plane in mind) is dropped, with a
+// warning, and the panel case then lays out the automatic lid (add_lid), which respects it.
+void halve_lid(std::vector<Panel>& lid, int axis, double tolerance, std::vector<std::string>* warnings) {
+  if (lid.empty() || keep_positive_side(lid, axis, tolerance)) return;
+  if (warnings)
+    warnings->push_back(std::string("the mesh's lid has cells across ") + (axis == 0 ? "x" : "y") +
+                        " = 0, where the body is symmetric: it is replaced by the automatic lid");
+  lid.clear();
+}
+
+}  // namespace
+
+bool use_fore_aft_symmetry(Mesh& mesh, double tolerance, std::vector<std::string>* warnings) {
   if (!mesh.symmetric_y || mesh.symmetric_x) return false;
   Mesh copy = mesh;
-  if (!keep_positive_side(copy.panels, 0, tolerance) || !keep_positive_side(copy.lid, 0, tolerance)) return false;
+  if (!keep_positive_side(copy.panels, 0, tolerance)) return false;
   if (!is_fore_aft_symmetric(mesh, tolerance)) return false;
+  halve_lid(copy.lid, 0, tolerance, warnings);
   copy.symmetric_x = true;
   mesh = copy;
   return true;
 }
 
-bool use_port_symmetry(Mesh& mesh, double tolerance) {
+bool use_port_symmetry(Mesh& mesh, double tolerance, std::vector<std::string>* warnings) {
   if (mesh.symmetric_y) return false;
   // Symmetric when every centroid has a y-mirror with the mirrored normal.
   std::vector<Panel> port = mesh.panels;
@@ -425,9 +441,7 @@ bool use_port_symmetry(Mesh& mesh, double tolerance) {
   Mesh half = mesh;
   half.panels = port;
   half.symmetric_y = true;
-  half.lid.clear();
-  for (const Panel& p : mesh.lid)
-    if (p.centroid.y() > 0) half.lid.push_back(p);
+  half.lid.clear();  // the body decides; the lid follows below
   // Compare the expanded half with the original by sorted centroids.
   auto key = [](const std::vector<Panel>& list) {
     std::vector<Vector3d> c;
@@ -440,8 +454,10 @@ bool use_port_symmetry(Mesh& mesh, double tolerance) {
   const auto a = key(mesh.panels), b = key(half.full_panels());
   for (std::size_t i = 0; i < a.size(); ++i)
     if ((a[i] - b[i]).norm() > tolerance) return false;
+  half.lid = mesh.lid;
+  halve_lid(half.lid, 1, tolerance, warnings);
   mesh = half;
-  use_fore_aft_symmetry(mesh, tolerance);
+  use_fore_aft_symmetry(mesh, tolerance, warnings);
   return true;
 }
 

@@ -165,6 +165,58 @@ TEST(Mesh, UndeclaredForeAftSymmetryOfAMeshFileIsUsed) {
   EXPECT_NEAR(po.hydrostatics.volume, L * B * T, 1e-9);
 }
 
+// A full mesh whose own lid has cells across y = 0 and x = 0 (a 3 x 3 grid over the
+// waterplane): the body's symmetry planes are used, and the lid, which cannot be halved, is
+// replaced by the automatic one with a warning. (The y = 0 reduction had kept the lid cells
+// with centroid y > 0 and silently dropped the middle row: 6 of 9 cells.)
+TEST(Mesh, AMeshFileLidAcrossTheSymmetryPlanesIsReplaced) {
+  Mesh full = mesh_hull(offsets::box_barge(20.0, 6.0, 2.0, 4.0), MeshOptions{});
+  full.panels = full.full_panels();
+  full.symmetric_x = full.symmetric_y = false;
+  full.lid.clear();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double x0 = -10 + 20.0 * i / 3, x1 = -10 + 20.0 * (i + 1) / 3, y0 = -3 + 6.0 * j / 3, y1 = -3 + 6.0 * (j + 1) / 3;
+      full.lid.push_back(make_panel({{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}}));
+    }
+  Mesh reduced = full;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(use_port_symmetry(reduced, 1e-6, &warnings));
+  EXPECT_TRUE(reduced.symmetric_y);
+  EXPECT_TRUE(reduced.symmetric_x);
+  EXPECT_EQ(4 * reduced.panels.size(), full.panels.size());
+  EXPECT_TRUE(reduced.lid.empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("y = 0"), std::string::npos) << warnings[0];
+
+  // Through the panel case (a .gdf with the lid cells in z = 0): the automatic lid, on the
+  // stored quarter.
+  Mesh file = full;
+  file.panels.insert(file.panels.end(), full.lid.begin(), full.lid.end());
+  file.lid.clear();
+  write_gdf(output("box_full_lid.gdf"), file);
+  const std::string text = "[hull]\nmesh = \"" + output("box_full_lid.gdf").string() +
+                           "\"\n[mass]\nmass = 246000\nlcg = 0\nkg = 2\nkxx = 2\nkyy = 5\nkzz = 5\n"
+                           "[conditions]\nheadings_deg = [180.0]\nomega_rad_s = [1.0]\n";
+  const PanelCase pc = read_panel_case(offsets::read_case_string(text, "mesh.toml"));
+  EXPECT_TRUE(pc.input.mesh.symmetric_x && pc.input.mesh.symmetric_y);
+  ASSERT_FALSE(pc.input.mesh.lid.empty());
+  double lid_area = 0.0;
+  for (const Panel& p : pc.input.mesh.lid) {
+    EXPECT_GT(p.centroid.x(), 0.0);
+    EXPECT_GT(p.centroid.y(), 0.0);
+    for (int k = 0; k < p.vertex_count; ++k) EXPECT_GE(std::min(p.vertices[k].x(), p.vertices[k].y()), -1e-9);
+    lid_area += p.area;
+  }
+  // add_lid keeps cells with every corner strictly inside the waterline: the outer row goes.
+  std::printf("automatic lid: %zu cells, %.2f of the quarter waterplane's 30 m^2\n", pc.input.mesh.lid.size(), lid_area);
+  EXPECT_GT(lid_area, 0.8 * 30.0);
+  EXPECT_LE(lid_area, 30.0 + 1e-9);
+  bool warned = false;
+  for (const std::string& w : pc.warnings) warned = warned || w.find("replaced by the automatic lid") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
 TEST(Mesh, GdfRoundTripAndVtk) {
   const Mesh mesh = mesh_hull(offsets::box_barge(20.0, 6.0, 2.0, 4.0), MeshOptions{});
   write_gdf(output("box.gdf"), mesh);

@@ -81,12 +81,14 @@ Mesh hemisphere_mesh(double radius, int n_polar, int n_azimuth, bool symmetry = 
 /// panel centroid has a mirror centroid with mirrored normal.
 bool is_fore_aft_symmetric(const Mesh& mesh, double tolerance);
 /// Reduces a y-symmetric mesh to its x >= 0 half when it is fore-aft symmetric (panels
-/// straddling x = 0 prevent it); returns whether it did.
-bool use_fore_aft_symmetry(Mesh& mesh, double tolerance);
+/// straddling x = 0 prevent it); returns whether it did. A lid with cells across x = 0 is
+/// dropped (a line in `warnings`), for the automatic lid to replace.
+bool use_fore_aft_symmetry(Mesh& mesh, double tolerance, std::vector<std::string>* warnings = nullptr);
 
 /// Reduces a full mesh (no symmetry flag) to its y >= 0 half when it is symmetric about
-/// y = 0 (then tries x = 0 as well); returns whether it did.
-bool use_port_symmetry(Mesh& mesh, double tolerance);
+/// y = 0 (then tries x = 0 as well); returns whether it did. A lid with cells across y = 0
+/// is dropped (a line in `warnings`), for the automatic lid to replace.
+bool use_port_symmetry(Mesh& mesh, double tolerance, std::vector<std::string>* warnings = nullptr);
 /// Generates the interior waterplane lid of any mesh from its waterline (the panel edges on
 /// z = 0): square cells of side `spacing` whose corners lie inside the waterline polygon,
 /// on the stored part only. Replaces an existing lid.
