@@ -43,7 +43,8 @@ TEST(Compare, BoxBargeStripVsPanel) {
   }
 }
 
-// With [sea] and [[points]] each method's folder gets points.csv and spectral.csv, and the
+// With [sea] and [[points]] each method's folder gets points.csv, spectral.csv and
+// response_spectra.csv (the files of the method's own command), and the
 // report a table of significant amplitudes side by side; a spread sea (s = 2) on a head-sea
 // case computes the other headings it needs but the report keeps the case's heading.
 TEST(Compare, IrregularSeaTable) {
@@ -57,7 +58,8 @@ TEST(Compare, IrregularSeaTable) {
   const auto out = std::filesystem::path(SEAKEEP_TEST_OUTPUT_DIR) / "compare_sea";
   const validation::CompareReport r = validation::compare_methods(c, out);
   for (const char* m : {"strip", "panel"})
-    for (const char* f : {"points.csv", "spectral.csv"}) EXPECT_TRUE(std::filesystem::exists(out / m / f)) << m << "/" << f;
+    for (const char* f : {"points.csv", "spectral.csv", "response_spectra.csv"})
+      EXPECT_TRUE(std::filesystem::exists(out / m / f)) << m << "/" << f;
   std::ifstream md(r.report);
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("## Irregular sea: JONSWAP Hs=3 m"), std::string::npos) << text;

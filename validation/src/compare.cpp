@@ -136,13 +136,11 @@ CompareReport compare_methods(const offsets::Case& c, const std::filesystem::pat
     report.methods.push_back(run_method(m, run_case));
     const MethodResults& r = report.methods.back();
     write_result_files(out_dir / m, r);
-    // Points and irregular-sea statistics, the same for every method (common/responses).
+    // Points and irregular-sea statistics, the same files as each method's own command
+    // writes (common/responses: points.csv, spectral.csv, response_spectra.csv).
     const std::vector<PointResponse> points = point_responses(r, c.points, c.mass.cog);
-    if (!points.empty()) write_points_csv(out_dir / m / "points.csv", r, points, m);
-    if (c.sea) {
-      spectral.push_back(spectral_responses(r, points, *c.sea));
-      write_spectral_csv(out_dir / m / "spectral.csv", r, spectral.back(), &*c.sea, m);
-    }
+    spectral.push_back(c.sea ? spectral_responses(r, points, *c.sea) : std::vector<SpectralResponse>{});
+    write_response_files(out_dir / m, r, points, spectral.back(), c.sea ? &*c.sea : nullptr, m);
   }
   const std::filesystem::path fig_dir = out_dir / "figures";
   std::filesystem::create_directories(fig_dir);
