@@ -1,6 +1,10 @@
 seakeep_add_test(test_panel3d
   SOURCES test_mesh.cpp test_solver.cpp
   LIBS seakeep::panel3d)
+# The half prolate spheroid against Lamb in the limits (and strip theory's values beside it).
+seakeep_add_test(test_panel3d_spheroid
+  SOURCES test_spheroid.cpp
+  LIBS seakeep::panel3d seakeep::strip)
 seakeep_add_test(test_panel3d_green
   SOURCES test_green.cpp
   LIBS seakeep::panel3d)
