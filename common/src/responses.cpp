@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -115,6 +116,16 @@ std::vector<SpectralResponse> spectral_responses(const MethodResults& res, const
       if (t.omega.size() >= 2) tables.push_back(t);
     }
     if (tables.empty()) continue;
+    // The wave spectrum sampled once per frequency range (tables of one speed usually share
+    // the case's frequencies), not once per response and direction.
+    std::deque<std::pair<std::pair<double, double>, SampledSpectrum>> sampled;  // references stay valid
+    auto sampled_for = [&](const Table& t) -> const SampledSpectrum& {
+      const std::pair<double, double> range{t.omega.front(), t.omega.back()};
+      for (const auto& [r, s] : sampled)
+        if (r == range) return s;
+      sampled.emplace_back(range, sample_spectrum(sea, range.first, range.second, res.env));
+      return sampled.back().second;
+    };
     for (const Table& mean : tables) {
       const std::vector<std::pair<double, double>> dirs = spreading_directions(sea, mean.heading);
       const std::vector<double> wave = spectral_density(sea, mean.omega);
@@ -147,7 +158,7 @@ std::vector<SpectralResponse> spectral_responses(const MethodResults& res, const
           // ~1e-18 of round-off) adds nothing but its direction's share of the sea's m0.
           const bool zero = *std::max_element(h2.begin(), h2.end()) < 1e-20;
           if (zero) std::fill(h2.begin(), h2.end(), 0.0);
-          const ResponseStatistics st = response_statistics(lo->omega, h2, sea, U, theta, res.env);
+          const ResponseStatistics st = response_statistics(lo->omega, h2, sampled_for(*lo), U, theta);
           total.covered_fraction += weight * st.covered_fraction;
           for (std::size_t i = 0; i < h2.size() && i < response.density.size(); ++i)
             response.density[i] += weight * h2[i] * wave[i];

@@ -119,26 +119,49 @@ void check_grid(const std::vector<double>& omega, const std::vector<double>& h2)
 
 }  // namespace
 
+SampledSpectrum sample_spectrum(const SeaState& sea, double omega_min, double omega_max, const Environment& env) {
+  if (!(omega_min > 0.0) || !(omega_max > omega_min))
+    throw InputError("sample_spectrum: need 0 < omega_min < omega_max, got " + format_number(omega_min) + ", " +
+                     format_number(omega_max));
+  const double scale = normalisation(sea);  // one numerical m0 for the whole grid
+  const int n = 4000;
+  const double h = (omega_max - omega_min) / n;
+  SampledSpectrum s;
+  s.wave_m0 = sea.hs * sea.hs / 16.0;
+  for (int i = 0; i <= n; ++i) {
+    const double w = omega_min + i * h;
+    const double weight = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    s.omega.push_back(w);
+    s.density.push_back(scale * bretschneider(sea.hs, sea.tp, w) * peak_factor(sea, w) * weight * h / 3.0);
+    s.wave_number.push_back(wave_number(w, env));
+  }
+  return s;
+}
+
 ResponseStatistics response_statistics(const std::vector<double>& omega, const std::vector<double>& h2,
                                        const SeaState& sea, double speed, double heading, const Environment& env) {
   check_grid(omega, h2);
-  const double scale = normalisation(sea);
-  const int n = 4000;
-  const double a = omega.front(), b = omega.back(), h = (b - a) / n;
+  return response_statistics(omega, h2, sample_spectrum(sea, omega.front(), omega.back(), env), speed, heading);
+}
+
+ResponseStatistics response_statistics(const std::vector<double>& omega, const std::vector<double>& h2,
+                                       const SampledSpectrum& sampled, double speed, double heading) {
+  check_grid(omega, h2);
+  if (sampled.omega.empty() || std::abs(sampled.omega.front() - omega.front()) > 1e-12 * omega.back() ||
+      std::abs(sampled.omega.back() - omega.back()) > 1e-12 * omega.back())
+    throw InputError("response statistics: the sampled spectrum spans another frequency range than the RAO");
   ResponseStatistics r;
   double covered = 0.0;
-  for (int i = 0; i <= n; ++i) {
-    const double w = a + i * h;
-    const double weight = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-    const double s = scale * bretschneider(sea.hs, sea.tp, w) * peak_factor(sea, w);
-    const double we = encounter_frequency(w, wave_number(w, env), speed, heading);
-    const double f = interpolate(omega, h2, w) * s * weight * h / 3.0;
+  for (std::size_t i = 0; i < sampled.omega.size(); ++i) {
+    const double w = sampled.omega[i], s = sampled.density[i];
+    const double we = encounter_frequency(w, sampled.wave_number[i], speed, heading);
+    const double f = interpolate(omega, h2, w) * s;
     r.m0 += f;
     r.m2 += f * we * we;
     r.m4 += f * we * we * we * we;
-    covered += s * weight * h / 3.0;
+    covered += s;
   }
-  r.covered_fraction = covered / (sea.hs * sea.hs / 16.0);
+  r.covered_fraction = covered / sampled.wave_m0;
   r.significant_amplitude = 2.0 * std::sqrt(r.m0);
   r.significant_double_amplitude = 4.0 * std::sqrt(r.m0);
   r.zero_crossing_period = r.m2 > 0.0 ? 2.0 * pi * std::sqrt(r.m0 / r.m2) : 0.0;

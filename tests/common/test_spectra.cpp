@@ -59,6 +59,34 @@ TEST(Spectra, FlatRaoGivesTheWaveSpectrum) {
   EXPECT_LT(h.zero_crossing_period, r.zero_crossing_period);
 }
 
+// The spectrum sampled once (spectral_responses samples it once per frequency range) gives
+// the statistics of sampling it per call, for any response, speed and heading, in finite
+// depth too; a range other than the RAO's is an error.
+TEST(Spectra, SampledSpectrumGivesTheSameStatistics) {
+  const SeaState sea{SpectrumKind::jonswap, 2.5, 8.0, 2.0, 0.0};
+  Environment env;
+  env.depth = 20.0;
+  std::vector<double> omega, h2;
+  for (int i = 0; i <= 60; ++i) {
+    omega.push_back(0.25 + 0.05 * i);
+    h2.push_back(std::exp(-std::pow(omega.back() - 0.9, 2)) + 0.1);
+  }
+  const SampledSpectrum sampled = sample_spectrum(sea, omega.front(), omega.back(), env);
+  for (double U : {0.0, 4.0})
+    for (double beta : {pi, 0.6 * pi, 0.0}) {
+      const ResponseStatistics a = response_statistics(omega, h2, sea, U, beta, env);
+      const ResponseStatistics b = response_statistics(omega, h2, sampled, U, beta);
+      EXPECT_NEAR(b.m0, a.m0, 1e-13 * a.m0);
+      EXPECT_NEAR(b.m2, a.m2, 1e-13 * a.m2);
+      EXPECT_NEAR(b.m4, a.m4, 1e-13 * a.m4);
+      EXPECT_NEAR(b.covered_fraction, a.covered_fraction, 1e-13);
+      EXPECT_GT(a.m0, 0.0);
+    }
+  std::vector<double> shorter(omega.begin(), omega.end() - 1), h2_shorter(h2.begin(), h2.end() - 1);
+  EXPECT_THROW(response_statistics(shorter, h2_shorter, sampled, 0.0, pi), InputError);
+  EXPECT_THROW(sample_spectrum(sea, 1.0, 1.0, env), InputError);
+}
+
 TEST(Spectra, ResponseSpectrumConservesEnergyOnEncounterFrequency) {
   // int S_R(we) dwe = int |H|^2 S(w) dw for head seas (monotone mapping)
   const SeaState sea{SpectrumKind::bretschneider, 2.0, 7.0, 1.0, 0.0};

@@ -61,6 +61,20 @@ struct ResponseStatistics {
 ResponseStatistics response_statistics(const std::vector<double>& omega, const std::vector<double>& transfer_squared,
                                        const SeaState& sea, double speed, double heading, const Environment& env);
 
+/// The wave spectrum and wave numbers on that Simpson sub-grid of [omega_min, omega_max],
+/// sampled once for the many responses and spreading directions of one frequency range.
+struct SampledSpectrum {
+  std::vector<double> omega;        ///< sub-grid, rad/s
+  std::vector<double> density;      ///< S(omega) times the Simpson weight h/3 (1, 4, 2, ..., 4, 1)
+  std::vector<double> wave_number;  ///< k(omega) in the environment's depth, rad/m
+  double wave_m0 = 0.0;             ///< Hs^2/16, the whole spectrum's m0
+};
+/// InputError unless 0 < omega_min < omega_max.
+SampledSpectrum sample_spectrum(const SeaState& sea, double omega_min, double omega_max, const Environment& env);
+/// response_statistics on a sampled spectrum (the same numbers; `omega` must span its range).
+ResponseStatistics response_statistics(const std::vector<double>& omega, const std::vector<double>& transfer_squared,
+                                       const SampledSpectrum& sampled, double speed, double heading);
+
 /// Response spectral density on encounter frequency at each `omega` (m^2 s/rad per unit of
 /// the response squared): |H|^2 S(w) / |dwe/dw|; +inf where dwe/dw = 0.
 std::vector<double> response_spectrum(const std::vector<double>& omega, const std::vector<double>& transfer_squared,
