@@ -13,6 +13,7 @@
 #include "seakeep/common/conventions.hpp"
 #include "seakeep/common/csv.hpp"
 #include "seakeep/common/errors.hpp"
+#include "seakeep/common/interpolation.hpp"
 #include "seakeep/common/motion.hpp"
 #include "seakeep/common/waves.hpp"
 
@@ -32,15 +33,6 @@ struct Quantity {
   int component = 2;    // its axis (1 lateral y, 2 vertical z) and
   int derivative = 0;   // 0 displacement, 1 velocity, 2 acceleration
 };
-
-// Linear interpolation of (x, y) at x0, clamped to the end values.
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double x0) {
-  if (x0 <= x.front()) return y.front();
-  if (x0 >= x.back()) return y.back();
-  const std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), x0) - x.begin());
-  const double s = (x0 - x[i - 1]) / (x[i] - x[i - 1]);
-  return (1.0 - s) * y[i - 1] + s * y[i];
-}
 
 }  // namespace
 
@@ -153,7 +145,7 @@ std::vector<SpectralResponse> spectral_responses(const MethodResults& res, const
           for (std::size_t i = 0; i < h2_hi.size(); ++i) h2_hi[i] = std::norm(value(hi->index[i], q));
           std::vector<double> h2(lo->omega.size());
           for (std::size_t i = 0; i < h2.size(); ++i)
-            h2[i] = (1.0 - s) * std::norm(value(lo->index[i], q)) + s * interpolate(hi->omega, h2_hi, lo->omega[i]);
+            h2[i] = (1.0 - s) * std::norm(value(lo->index[i], q)) + s * interpolate_clamped(hi->omega, h2_hi, lo->omega[i]);
           // A response that is identically zero here (sway in head seas of a symmetric hull:
           // ~1e-18 of round-off) adds nothing but its direction's share of the sea's m0.
           const bool zero = *std::max_element(h2.begin(), h2.end()) < 1e-20;

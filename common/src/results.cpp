@@ -8,6 +8,7 @@
 #include "seakeep/common/conventions.hpp"
 #include "seakeep/common/csv.hpp"
 #include "seakeep/common/errors.hpp"
+#include "seakeep/common/interpolation.hpp"
 #include "seakeep/common/version.hpp"
 
 namespace seakeep {
@@ -58,14 +59,9 @@ std::vector<RollResonance> roll_resonances(const MethodResults& results, double 
     for (const RadiationCoefficients& q : results.radiation)
       if (q.speed == r.speed) a44.emplace_back(std::abs(q.omega_e), q.added_mass(3, 3));
     std::sort(a44.begin(), a44.end());
-    auto a44_at = [&](double w) {
-      if (w <= a44.front().first) return a44.front().second;
-      if (w >= a44.back().first) return a44.back().second;
-      auto it = std::lower_bound(a44.begin(), a44.end(), std::make_pair(w, -1e300));
-      const auto& hi = *it;
-      const auto& lo = *(it - 1);
-      return lo.second + (hi.second - lo.second) * (w - lo.first) / (hi.first - lo.first);
-    };
+    std::vector<double> we, a;
+    for (const auto& [w, value] : a44) we.push_back(w), a.push_back(value);
+    auto a44_at = [&](double w) { return interpolate_clamped(we, a, w); };
     RollResonance res;
     res.speed = r.speed;
     if (c44 > 0.0 && i44 > 0.0) {

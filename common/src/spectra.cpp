@@ -9,6 +9,7 @@
 
 #include "seakeep/common/conventions.hpp"
 #include "seakeep/common/errors.hpp"
+#include "seakeep/common/interpolation.hpp"
 
 namespace seakeep {
 namespace {
@@ -100,16 +101,6 @@ std::vector<std::pair<double, double>> spreading_directions(const SeaState& sea,
 
 namespace {
 
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double v) {
-  if (v < x.front() || v > x.back()) return 0.0;
-  const auto it = std::upper_bound(x.begin(), x.end(), v);
-  if (it == x.end()) return y.back();
-  const std::size_t i = static_cast<std::size_t>(it - x.begin());
-  if (i == 0) return y.front();
-  const double t = (v - x[i - 1]) / (x[i] - x[i - 1]);
-  return y[i - 1] + t * (y[i] - y[i - 1]);
-}
-
 void check_grid(const std::vector<double>& omega, const std::vector<double>& h2) {
   if (omega.size() < 2 || omega.size() != h2.size())
     throw InputError("response statistics need at least two frequencies with one |H|^2 each");
@@ -155,7 +146,7 @@ ResponseStatistics response_statistics(const std::vector<double>& omega, const s
   for (std::size_t i = 0; i < sampled.omega.size(); ++i) {
     const double w = sampled.omega[i], s = sampled.density[i];
     const double we = encounter_frequency(w, sampled.wave_number[i], speed, heading);
-    const double f = interpolate(omega, h2, w) * s;
+    const double f = interpolate_or_zero(omega, h2, w) * s;
     r.m0 += f;
     r.m2 += f * we * we;
     r.m4 += f * we * we * we * we;
