@@ -18,4 +18,10 @@ if("src/green_deep.cpp" IN_LIST _panel3d_sources)
     SOURCES test_waves_validation.cpp
     LIBS seakeep::panel3d
     LABELS validation)
+  # The panel method's A(omega) against the Kramers-Kronig transform of its B(omega), the
+  # modified Wigley at Fn 0 (about 10-25 s).
+  seakeep_add_test(test_panel3d_kramers_kronig
+    SOURCES test_kramers_kronig.cpp
+    LIBS seakeep::panel3d seakeep::strip
+    LABELS validation)
 endif()
