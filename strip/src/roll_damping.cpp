@@ -177,8 +177,10 @@ RollDampingComponents ikeda_roll_damping(const RollDampingHull& hull, double ome
          " section(s) outside the Lewis-form/OG range of the method contribute no eddy damping");
   double eddy0 = xs.size() >= 2 ? integrate_along(xs, be) : 0.0;
   if (speed > 0.0) {
-    const double k = 0.04 * omega * L / speed;
-    eddy0 *= k * k / (1.0 + k * k);
+    // (0.04 K)^2 / (1 + (0.04 K)^2) written as 1 / (1 + q^2), q = 1 / (0.04 K): finite for
+    // every speed (K overflows to inf as U -> 0, and inf / inf was NaN).
+    const double q = speed / (0.04 * omega * L);
+    eddy0 /= 1.0 + q * q;
   }
   c.eddy = eddy0;
 

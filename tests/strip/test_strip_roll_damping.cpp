@@ -98,6 +98,13 @@ TEST(IkedaRollDamping, ComponentLaws) {
   EXPECT_GT(s.lift, 0.0);
   EXPECT_NEAR(ikeda_roll_damping(h, w, 2 * U, phi).lift, 2.0 * s.lift, 1e-12 * s.lift);
   EXPECT_NEAR(s.friction, c.friction * (1.0 + 4.1 * U / (w * h.length)), 1e-12 * c.friction);
+  // A vanishing speed tends to the zero-speed values (K = omega L/U overflowed to inf below
+  // U ~ 1e-154 m/s, and the speed factor inf/inf was NaN).
+  for (double tiny : {1e-160, 1e-300}) {
+    const RollDampingComponents t = ikeda_roll_damping(h, w, tiny, phi);
+    EXPECT_NEAR(t.eddy, c.eddy, 1e-12 * c.eddy) << tiny;
+    EXPECT_NEAR(t.total(), c.total(), 1e-12 * c.total()) << tiny;
+  }
   // Bilge keels: linear in their length; more with a higher keel; C_D from Keulegan-Carpenter.
   h.bilge_keel = BilgeKeel{1.0, 0.01};
   const RollDampingComponents b1 = ikeda_roll_damping(h, w, 0.0, phi);
