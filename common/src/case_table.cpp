@@ -171,6 +171,7 @@ std::vector<double> CaseTable::get_double_array(std::string_view key) const {
   if (!node) throw InputError(where(key), impl_->dotted(key), "", "missing required key");
   std::vector<double> values;
   if (auto single = as_number(*node)) {
+    if (!std::isfinite(*single)) fail(key, "NaN or inf is not allowed here");
     values.push_back(*single);
   } else if (auto array = node->as_array()) {
     for (const toml::node& item : *array) {

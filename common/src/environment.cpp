@@ -12,6 +12,13 @@ void Environment::validate(const SourceLocation& where) const {
   };
   check(rho, "rho", "kg/m^3");
   check(g, "g", "m/s^2");
+  auto range = [&](double value, const char* key, double lo, double hi, const char* unit) {
+    if (value < lo || value > hi)
+      throw InputError(where, key, format_number(value),
+                       "must lie within " + format_number(lo) + " and " + format_number(hi) + " " + unit);
+  };
+  range(rho, "rho", rho_min, rho_max, "kg/m^3");
+  range(g, "g", g_min, g_max, "m/s^2");
   if (std::isnan(depth) || depth <= 0.0)
     throw InputError(where, "depth", format_number(depth),
                      "must be a positive number of metres or \"inf\" for deep water");

@@ -85,6 +85,11 @@ void read_hull(const CaseTable& hull, Case& c) {
     const double depth = positive(hull, "depth", "m");
     if (draft >= depth)
       hull.fail("draft", "draft is above the deck (depth = " + format_number(depth) + " m)");
+    // Proportions beyond 1e4 : 1 are no floating body: the sections degenerate (segments of
+    // ~1e-300 m in the close fit) and the results underflow to NaN.
+    for (const auto& [key, value] : {std::pair<const char*, double>{"beam", beam}, {"draft", draft}, {"depth", depth}})
+      if (value < 1e-4 * length || value > 1e4 * length)
+        hull.fail(key, "must lie within 1e-4 and 1e4 times the length (" + format_number(length) + " m)");
     const auto lpp = optional_positive(hull, "lpp", "m");
     const auto stations = hull.get_optional_int("stations");
     if (stations && *stations < 3) hull.fail("stations", "need at least 3 stations");
@@ -149,8 +154,14 @@ void read_environment(const std::optional<CaseTable>& t, Case& c) {
     return;
   }
   t->reject_keys_outside(kEnvironmentKeys);
-  if (auto rho = optional_positive(*t, "rho", "kg/m^3")) c.env.rho = *rho;
-  if (auto g = optional_positive(*t, "g", "m/s^2")) c.env.g = *g;
+  auto in_range = [&](const char* key, double lo, double hi, const char* unit) -> std::optional<double> {
+    const auto v = optional_positive(*t, key, unit);
+    if (v && (*v < lo || *v > hi))
+      t->fail(key, "must lie within " + format_number(lo) + " and " + format_number(hi) + " " + unit);
+    return v;
+  };
+  if (auto rho = in_range("rho", Environment::rho_min, Environment::rho_max, "kg/m^3")) c.env.rho = *rho;
+  if (auto g = in_range("g", Environment::g_min, Environment::g_max, "m/s^2")) c.env.g = *g;
   if (t->has("depth")) {
     c.env.depth = t->get_double_or_inf("depth");
     if (!(c.env.depth > 0.0)) t->fail("depth", "must be a positive depth in m or \"inf\"");
@@ -188,6 +199,25 @@ void read_mass(const std::optional<CaseTable>& t, Case& c) {
     c.kg_given = true;
     c.echo.push_back(echo_number("mass.kg", kg, "m above baseline"));
   }
+  // A centre of gravity or a radius of gyration 100 hull sizes away, or a mass 1000 times
+  // the displacement, is an input error, not a body (kg = 1e308 overflowed to NaN RAOs).
+  if (t) {
+    const double size = std::max({c.hull.lpp, bwl, c.hull.draft});
+    const double limit = size > 0.0 ? 100.0 * size : 1e4;
+    auto bounded = [&](const char* key, double v) {
+      if (t->has(key) && std::abs(v) > limit)
+        t->fail(key, "is " + format_number(std::abs(v) / (size > 0.0 ? size : 1.0)) +
+                         (size > 0.0 ? " times the hull's size" : " m") + ": at most " + format_number(limit) + " m");
+    };
+    bounded("kg", kg);
+    bounded("lcg", lcg);
+    bounded("kxx", c.mass.radii_of_gyration.x());
+    bounded("kyy", c.mass.radii_of_gyration.y());
+    bounded("kzz", c.mass.radii_of_gyration.z());
+    if (h && t->has("mass") && (c.mass.mass > 1e3 * h->displacement || c.mass.mass < 1e-3 * h->displacement))
+      t->fail("mass", "is " + format_number(c.mass.mass / h->displacement) + " times the displacement (" +
+                          format_number(h->displacement) + " kg)");
+  }
   c.mass.cog = Vector3d(lcg, 0.0, ship_z_from_baseline(kg, c.hull.draft));
   if (t) t->reject_unknown_keys(kMassKeys);
   if (h) {
@@ -224,7 +254,11 @@ void read_conditions(const std::optional<CaseTable>& t, Case& c) {
     k.speeds = {0.0};
   }
   if (t && t->has("headings_deg")) {
-    for (double beta : t->get_double_array("headings_deg")) k.headings.push_back(deg_to_rad(beta));
+    for (double beta : t->get_double_array("headings_deg")) {
+      if (std::abs(beta) > 360.0)
+        t->fail("headings_deg", "headings must lie within -360..360 deg (found " + format_number(beta) + ")");
+      k.headings.push_back(deg_to_rad(beta));
+    }
   } else {
     k.headings = {std::numbers::pi};
   }

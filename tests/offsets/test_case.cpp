@@ -174,6 +174,16 @@ TEST(Case, BadInputs) {
       {"[hull]\nmesh = \"/no/such/body.gdf\"\n", "case.toml:2: hull.mesh", "no such file"},
       {"[hull]\noffsets = \"x.csv\"\ndraft = 1\n", "hull.lpp", "missing required key"},
       {"[hull\nbuiltin = \"box\"\n", "case.toml:1", "TOML syntax error"},
+      // Values a fuzz of the case keys found to give NaN results, a crash or a hang (they
+      // overflow or underflow the products the solvers form):
+      {replace(kWigley, "rho = 1000.0", "rho = 1e-300"), "case.toml:16: environment.rho = 1e-300", "must lie within 0.001 and 1e+05 kg/m^3"},
+      {replace(kWigley, "g = 9.81", "g = 1e308"), "case.toml:17: environment.g = 1e+308", "must lie within 0.001 and 1000 m/s^2"},
+      {replace(kWigley, "beam = 0.3", "beam = 1e-300"), "case.toml:4: hull.beam = 1e-300", "1e-4 and 1e4 times the length"},
+      {replace(kWigley, "kg = 0.12", "kg = 1e308"), "case.toml:10: mass.kg = 1e+308", "times the hull's size"},
+      {replace(kWigley, "kxx = 0.105", "kxx = 1e308"), "case.toml:11: mass.kxx = 1e+308", "times the hull's size"},
+      {replace(kWigley, "[mass]\n", "[mass]\nmass = 1e308\n"), "mass.mass = 1e+308", "times the displacement"},
+      {replace(kWigley, "headings_deg = [180.0]", "headings_deg = nan"), "case.toml:22: conditions.headings_deg", "NaN or inf"},
+      {replace(kWigley, "headings_deg = [180.0]", "headings_deg = [180.0, 1e308]"), "conditions.headings_deg", "within -360..360"},
   };
   for (const Bad& b : cases) {
     const std::string m = error_of(b.text);

@@ -13,8 +13,14 @@ struct Environment {
   double g = 9.81;            ///< gravitational acceleration, m/s^2
   double depth = kDeepWater;  ///< water depth h, m; +inf for deep water
 
+  /// Accepted ranges: wide enough for nondimensional runs (rho = g = 1); beyond them
+  /// products such as rho g V over- or underflow (rho = 1e-300 gave NaN RAOs).
+  static constexpr double rho_min = 1e-3, rho_max = 1e5;  ///< kg/m^3
+  static constexpr double g_min = 1e-3, g_max = 1e3;      ///< m/s^2
+
   bool deep_water() const { return std::isinf(depth); }
-  /// Throws InputError naming the field when rho, g or depth is not a positive number.
+  /// Throws InputError naming the field when rho or g is outside its range or depth is not
+  /// a positive number.
   void validate(const SourceLocation& where = {}) const;
   /// "rho=1025 kg/m^3, g=9.81 m/s^2, depth=inf" — the echo written into output headers.
   std::string describe() const;
