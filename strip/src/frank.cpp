@@ -31,6 +31,7 @@
 // vertical velocity of the interior flow: phi_z = -2 pi sigma_L + nu phi there, so the rows
 // read nu phi - 2 pi sigma_L = 0. The interior problem is then uniquely solvable.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -131,6 +132,8 @@ struct FrankSolver::Workspace {
   std::vector<cdouble> ew, ecd, ecm;            // separable factors of e^u
   SeriesBatch batch[6];                         // power-series points by |u|
   Eigen::MatrixXd single_re[2], layer_re[2];
+  std::vector<cdouble> Ld, Lm;         // Lambda = K + u (ln(-u) - 1), d Lambda/du = K (quadratic shape)
+  Eigen::MatrixXd wave1[2], wave2[2];  // first and second moments of the wave double layer
   // The least-squares solve's matrices, kept from one frequency to the next: above ~100
   // segments each is over glibc's mmap threshold, and allocating them per frequency cost
   // page faults that were 58 % of a 128-segment run (bench_frank, this VM).
@@ -191,6 +194,49 @@ double real_cholesky_solve(const Eigen::MatrixXd& R, const Eigen::MatrixXd& B, E
 }
 
 cdouble v_log_v(cdouble v) { return v * std::log(v) - v; }
+
+// int_{-h}^{h} t^m e^{a t} dt for m = 0, 1, 2: closed form, or the power series for |a h| <= 2
+// (no cancellation in long waves).
+std::array<cdouble, 3> exp_moments(cdouble a, double h) {
+  const cdouble x = a * h;
+  if (std::abs(x) > 2.0) {
+    const cdouble ep = std::exp(x), em = std::exp(-x);
+    const cdouble m0 = (ep - em) / a;
+    const cdouble m1 = (h * (ep + em) - m0) / a;
+    const cdouble m2 = (h * h * (ep - em) - 2.0 * m1) / a;
+    return {m0, m1, m2};
+  }
+  // a^k/k! int t^{m+k} dt = x^k/k! 2 h^{m+1}/(m+k+1) for m + k even.
+  cdouble m[3] = {0.0, 0.0, 0.0};
+  cdouble term = 1.0;
+  for (int k = 0; k < 60; ++k) {
+    if (k > 0) term *= x / static_cast<double>(k);
+    for (int j = 0; j < 3; ++j)
+      if ((k + j) % 2 == 0) m[j] += term * (2.0 / (k + j + 1));
+    if (k > 3 && std::abs(term) < 1e-18) break;
+  }
+  return {m[0] * h, m[1] * (h * h), m[2] * (h * h * h)};
+}
+
+// int_{-h}^{h} t^m d/dn ln|c(t) - w| dt (m = 0, 1, 2) over c(t) = mid + t e, n = -i e (right of
+// e): with d = (mid - w) conj(e) the kernel is Im 1/(t + d), and
+//   I0 = ln((h + d)/(-h + d)),  I1 = 2h - d I0,  I2 = -2 d h + d^2 I0  (moments of 1/(t + d)),
+// the logs principal (t + d runs along a horizontal line that misses the cut unless w is on
+// the segment: `self`, where the kernel of a flat segment is zero).
+// Re int_{-h}^{h} t ln|c(t) - w| dt over the same segment: with the antiderivative
+// (t^2 - d^2)/2 ln(t + d) - t^2/4 + d t/2 (principal log, continuous along the line),
+//   Re[(h^2 - d^2)/2 (ln(h + d) - ln(-h + d)) + d h].
+double log_single_moment(cdouble w, cdouble mid, cdouble e, double h) {
+  const cdouble d = (mid - w) * std::conj(e);
+  return (0.5 * (h * h - d * d) * (std::log(h + d) - std::log(-h + d)) + d * h).real();
+}
+
+std::array<double, 3> log_double_moments(cdouble w, cdouble mid, cdouble e, double h, bool self) {
+  if (self) return {0.0, 0.0, 0.0};
+  const cdouble d = (mid - w) * std::conj(e);
+  const cdouble I0 = std::log(h + d) - std::log(-h + d);
+  return {I0.imag(), (-d * I0).imag(), (-2.0 * d * h + d * d * I0).imag()};
+}
 
 // Re int_0^L ln|w - (c1 + s e)| ds in the segment's own frame: V = (w - c) conj(e) runs along
 // a horizontal line, never across the cut of ln.
@@ -316,6 +362,151 @@ FrankSolver::FrankSolver(Section section, const FrankOptions& options)
       }
     }
   }
+
+  // Generalised normals at the midpoints (their rates along the segments below).
+  const double z0 = options_.roll_axis_z;
+  Eigen::MatrixXd n_mid(N, 3), n_rate = Eigen::MatrixXd::Zero(N, 3);
+  for (int i = 0; i < N; ++i) {
+    const Vector2d& m = segments_.midpoints[i];
+    const Vector2d& n = segments_.normals[i];
+    n_mid(i, kSway) = n.x();
+    n_mid(i, kHeave) = n.y();
+    n_mid(i, kRoll) = -(m.y() - z0) * n.x() + m.x() * n.y();
+  }
+  for (int s = 0; s < 2; ++s) {
+    force_weights_[s].resize(3, N);
+    for (int i = 0; i < N; ++i) force_weights_[s].col(i) = 2.0 * segments_.lengths[i] * n_mid.row(i).transpose();
+  }
+  if (source || options_.shape != PotentialShape::quadratic) return;
+
+  // Quadratic potential on each segment through the midpoint values of it and its two
+  // neighbours (Lagrange interpolation in girth, the derivatives taken at its midpoint), the
+  // neighbours taken along the same smooth piece of the contour: the potential is continuous
+  // at a corner but its derivative is not (r^{2/3} at a right-angled bilge). At the keel the
+  // mirror image continues the piece (phi(-y) = +-phi(y)) unless the keel is a corner; at a
+  // piece's end the stencil is one-sided. A higher-order panel method with the unknowns of
+  // the low-order one (cf. Hess 1973 for higher-order panels in 2-D; Frank 1967 for the
+  // original constant-strength segments).
+  std::vector<double> sigma(N);
+  double girth = 0.0;
+  for (int i = 0; i < N; ++i) {
+    sigma[i] = girth + 0.5 * segments_.lengths[i];
+    girth += segments_.lengths[i];
+  }
+  std::vector<int> piece(N, 0);
+  bool keel_corner = false, top_corner = false;
+  for (int c : segments_.corners) {
+    if (c == 0) keel_corner = true;
+    else if (c == N) top_corner = true;
+    else
+      for (int i = c; i < N; ++i) ++piece[i];
+  }
+  const bool submerged = section_.kind == SectionKind::submerged;
+  struct Point {
+    int index;
+    double sigma, factor;
+  };
+  for (int s = 0; s < 2; ++s) {
+    const double sign = s == 0 ? 1.0 : -1.0;
+    // The point at girth position i (i < 0 or >= N: the mirror images), if on j's piece.
+    auto point = [&](int j, int i, Point& out) {
+      if (i >= 0 && i < N) {
+        if (piece[i] != piece[j]) return false;
+        out = {i, sigma[i], 1.0};
+        return true;
+      }
+      if (i < 0) {
+        const int g = -i - 1;
+        if (keel_corner || g >= N || piece[g] != piece[j]) return false;
+        out = {g, -sigma[g], sign};
+        return true;
+      }
+      const int g = 2 * N - 1 - i;
+      if (!submerged || top_corner || g < 0 || piece[g] != piece[j]) return false;
+      out = {g, 2.0 * girth - sigma[g], sign};
+      return true;
+    };
+    stencils_[s].assign(N, Stencil{});
+    for (int j = 0; j < N; ++j) {
+      Point l1, l2, r1, r2;
+      const bool hl1 = point(j, j - 1, l1), hr1 = point(j, j + 1, r1);
+      const bool hl2 = hl1 && point(j, j - 2, l2), hr2 = hr1 && point(j, j + 2, r2);
+      std::vector<Point> pts{{j, sigma[j], 1.0}};
+      if (hl1 && hr1) pts = {l1, pts[0], r1};
+      else if (hr2) pts = {pts[0], r1, r2};
+      else if (hl2) pts = {l2, l1, pts[0]};
+      else if (hl1) pts = {l1, pts[0]};
+      else if (hr1) pts = {pts[0], r1};
+      Stencil& st = stencils_[s][j];
+      const double x0 = sigma[j];
+      for (std::size_t a = 0; a < pts.size() && pts.size() > 1; ++a) {
+        double den = 1.0, first = 0.0;
+        for (std::size_t b = 0; b < pts.size(); ++b)
+          if (b != a) den *= pts[a].sigma - pts[b].sigma;
+        if (pts.size() == 3) {
+          for (std::size_t b = 0; b < 3; ++b)
+            if (b != a) first += x0 - pts[b].sigma;
+          st.second[a] = pts[a].factor / den;
+        } else {
+          first = 1.0;
+        }
+        st.index[a] = pts[a].index;
+        st.first[a] = pts[a].factor * first / den;
+      }
+    }
+  }
+  // The first and second moments of the Rankine double layer, carried to the unknowns by the
+  // stencils: rankine_double_ then multiplies the midpoint values directly.
+  for (int p = 0; p < N + M; ++p) {
+    const cdouble w = field_[p];
+    for (int j = 0; j < N; ++j) {
+      const cdouble c1 = to_complex(segments_.nodes[j]), c2 = to_complex(segments_.nodes[j + 1]);
+      const double h = 0.5 * segments_.lengths[j];
+      const cdouble e = (c2 - c1) / (2.0 * h), mid = 0.5 * (c1 + c2);
+      const cdouble em = -std::conj(e), mm = -std::conj(mid);  // the mirror image
+      const std::array<double, 3> d = log_double_moments(w, mid, e, h, p == j),
+                                  di = log_double_moments(std::conj(w), mid, e, h, false),
+                                  m = log_double_moments(w, mm, em, h, false),
+                                  mi = log_double_moments(std::conj(w), mm, em, h, false);
+      for (int s = 0; s < 2; ++s) {
+        const double sign = s == 0 ? 1.0 : -1.0;
+        const double k1 = (d[1] - di[1]) - sign * (m[1] - mi[1]), k2 = (d[2] - di[2]) - sign * (m[2] - mi[2]);
+        const Stencil& st = stencils_[s][j];
+        for (int a = 0; a < 3; ++a) rankine_double_[s](p, st.index[a]) += k1 * st.first[a] + k2 * st.second[a];
+      }
+    }
+  }
+  // Roll: n_4 = y n_z - (z - z0) n_y varies along a segment even where the normal does not
+  // (on a flat side, at -1 per metre). Its rate is taken from the midpoint values by the same
+  // stencils as the potential's, so that it is that of the contour the segments stand for:
+  // -1 on the sides of a box, 0 on a circle (where n_4 = 0 and a chord's own rate is an
+  // artefact of the straight segments). The right-hand side gains int ln(r1/r2) (t n_4') ds.
+  roll_rate_ = Eigen::VectorXd::Zero(N);
+  for (int j = 0; j < N; ++j)
+    for (int a = 0; a < 3; ++a) roll_rate_(j) += stencils_[1][j].first[a] * n_mid(stencils_[1][j].index[a], kRoll);
+  n_rate.col(kRoll) = roll_rate_;
+  rankine_roll_rate_ = Eigen::VectorXd::Zero(N + M);
+  for (int p = 0; p < N + M; ++p) {
+    const cdouble w = field_[p];
+    for (int j = 0; j < N; ++j) {
+      const cdouble c1 = to_complex(segments_.nodes[j]), c2 = to_complex(segments_.nodes[j + 1]);
+      const double h = 0.5 * segments_.lengths[j];
+      const cdouble e = (c2 - c1) / (2.0 * h), mid = 0.5 * (c1 + c2);
+      const cdouble em = -std::conj(e), mm = -std::conj(mid);
+      const double direct = log_single_moment(w, mid, e, h) - log_single_moment(std::conj(w), mid, e, h);
+      const double mirror = log_single_moment(w, mm, em, h) - log_single_moment(std::conj(w), mm, em, h);
+      rankine_roll_rate_(p) += (direct - mirror) * roll_rate_(j);  // antisymmetric
+    }
+  }
+  // Forces: int t n_j ds and int t^2 n_j ds on each segment (n_j linear in t).
+  for (int s = 0; s < 2; ++s)
+    for (int i = 0; i < N; ++i) {
+      const double L = segments_.lengths[i], c = 2.0 * L * L * L / 12.0;
+      const Stencil& st = stencils_[s][i];
+      for (int a = 0; a < 3; ++a)
+        force_weights_[s].col(st.index[a]) +=
+            c * (st.first[a] * n_rate.row(i).transpose() + st.second[a] * n_mid.row(i).transpose());
+    }
 }
 
 SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, SectionPotentials* potentials) const {
@@ -341,6 +532,7 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
     return out;
   }
   const bool source = options_.formulation == Formulation::source;
+  const bool quadratic = !source && options_.shape == PotentialShape::quadratic;
   const int N = segments_.size();
   const int M = lid_count_;
   const int P = N + M;                 // collocation points: body midpoints, then waterline
@@ -452,6 +644,20 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
       }
       for (std::size_t i = 0; i < pairs; ++i) K[i] += H[i];  // K = H + ln(-u)
     }
+    if (quadratic) {
+      work.Ld.resize(pairs), work.Lm.resize(pairs);
+      for (int mirror = 0; mirror < 2; ++mirror) {
+        const std::vector<cdouble>& H = mirror ? Hm : Hd;
+        const std::vector<cdouble>& K = mirror ? Km : Kd;
+        std::vector<cdouble>& Lam = mirror ? work.Lm : work.Ld;
+        for (int p = 0; p < P; ++p)
+          for (int k = 0; k < node_count; ++k) {
+            const std::size_t i = static_cast<std::size_t>(p) * node_count + k;
+            const cdouble u = nu * (mirror ? -kI * (field_[p] + nodes[k]) : -kI * (field_[p] - std::conj(nodes[k])));
+            Lam[i] = K[i] + u * (K[i] - H[i] - 1.0);  // K + u (ln(-u) - 1)
+          }
+      }
+    }
   }
 
   // Influence matrices of the symmetric (0) and antisymmetric (1) problems, real parts:
@@ -465,12 +671,16 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
   for (int s = 0; s < 2; ++s) {
     single_re[s].resize(P, C);
     layer_re[s].resize(source ? N : P, source ? C : N);
+    if (quadratic) work.wave1[s].resize(P, N), work.wave2[s].resize(P, N);
   }
+  Eigen::VectorXd wave_roll_rate = Eigen::VectorXd::Zero(quadratic ? P : 0);
   for (int p = 0; p < P; ++p) {
     const cdouble* hd = Hd.data() + static_cast<std::size_t>(p) * node_count;
     const cdouble* kd = Kd.data() + static_cast<std::size_t>(p) * node_count;
     const cdouble* hm = Hm.data() + static_cast<std::size_t>(p) * node_count;
     const cdouble* km = Km.data() + static_cast<std::size_t>(p) * node_count;
+    const cdouble* ld = quadratic ? work.Ld.data() + static_cast<std::size_t>(p) * node_count : nullptr;
+    const cdouble* lm = quadratic ? work.Lm.data() + static_cast<std::size_t>(p) * node_count : nullptr;
     const bool body = p < N;
     const cdouble n = body ? to_complex(segments_.normals[p]) : cdouble(0.0, 0.0);
     const double two_nu = 2.0 / nu;
@@ -497,9 +707,40 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
         const double dm = -2.0 * (hm[b] - hm[a]).imag();
         layer_re[0](p, col) = rankine_double_[0](p, col) + dd + dm;
         layer_re[1](p, col) = rankine_double_[1](p, col) + dd - dm;
+        if (quadratic) {
+          // Moments int t^m dH/dn ds = i int t^m dH/ds ds, by parts with int H ds = [K]/g and
+          // int K ds = [Lambda]/g (g = du/ds: i nu conj(e), mirror -i nu e), t from the midpoint:
+          //   m = 1: i (h (H_b + H_a) - S0),  m = 2: i (h^2 (H_b - H_a) - 2 S1),
+          //   S0 = int H ds,  S1 = int t H ds = h (F_b + F_a) - [Lambda]/g^2,  F = K/g.
+          const double h = 0.5 * len[col];
+          auto moments = [&](const cdouble* H, const cdouble* K, const cdouble* Lam, cdouble inv_g, double& m1, double& m2,
+                             double& s1) {
+            const cdouble Fa = K[a] * inv_g, Fb = K[b] * inv_g;
+            const cdouble S1 = h * (Fb + Fa) - (Lam[b] - Lam[a]) * (inv_g * inv_g);
+            m1 = 2.0 * (h * (H[b] + H[a]) - (Fb - Fa)).imag();  // Re(-2 i X) = 2 Im X
+            m2 = 2.0 * (h * h * (H[b] - H[a]) - 2.0 * S1).imag();
+            s1 = -2.0 * S1.real();
+          };
+          const cdouble e(er, ei);
+          double d1, d2, m1, m2, sd1, sm1;
+          moments(hd, kd, ld, -kI * e / nu, d1, d2, sd1);  // 1/g = 1/(i nu conj e) = -i e/nu
+          moments(hm, km, lm, kI * std::conj(e) / nu, m1, m2, sm1);  // the mirror, fluid on its left: -
+          wave_roll_rate(p) += (sd1 - sm1) * roll_rate_(col);
+          work.wave1[0](p, col) = d1 - m1, work.wave1[1](p, col) = d1 + m1;
+          work.wave2[0](p, col) = d2 - m2, work.wave2[1](p, col) = d2 + m2;
+        }
       }
     }
   }
+
+  // The wave double layer's moments carried to the unknowns by the quadratic stencils.
+  if (quadratic)
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < N; ++j) {
+        const Stencil& st = stencils_[s][j];
+        for (int a = 0; a < 3; ++a)
+          layer_re[s].col(st.index[a]) += st.first[a] * work.wave1[s].col(j) + st.second[a] * work.wave2[s].col(j);
+      }
 
   // Normal velocities on the body (columns): symmetric heave, diffraction; antisymmetric
   // sway, roll, diffraction. Incident wave toward +y: phi_I = (i g/omega) e^{nu z} e^{-i nu y}.
@@ -558,6 +799,44 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
       double_factor[1](col) = 2.0 * kPi * (kI * nu * (std::conj(n) * Jp(col) + n * Jm(col)) / kI).real();
     }
   }
+  // Quadratic shape: the moments int t^m e^{i nu conj c} ds and int t^m e^{-i nu c} ds (m = 1, 2)
+  // for the rank-one parts and the far field.
+  Eigen::MatrixX2cd Jp12, Jm12;
+  if (quadratic) {
+    Jp12.resize(N, 2), Jm12.resize(N, 2);
+    for (int col = 0; col < N; ++col) {
+      const cdouble centre = 0.5 * (nodes[col] + nodes[col + 1]);
+      const double h = 0.5 * len[col];
+      const std::array<cdouble, 3> p = exp_moments(kI * nu * std::conj(dir[col]), h),
+                                   m = exp_moments(-kI * nu * dir[col], h);
+      const cdouble fp = std::exp(kI * nu * std::conj(centre)), fm = std::exp(-kI * nu * centre);
+      Jp12(col, 0) = fp * p[1], Jp12(col, 1) = fp * p[2];
+      Jm12(col, 0) = fm * m[1], Jm12(col, 1) = fm * m[2];
+    }
+    for (int col = 0; col < N; ++col) {
+      const cdouble n = to_complex(segments_.normals[col]);
+      for (int mo = 0; mo < 2; ++mo) {
+        const double d0 = 2.0 * kPi * (kI * nu * (std::conj(n) * Jp12(col, mo) - n * Jm12(col, mo))).real();
+        const double d1 = 2.0 * kPi * (kI * nu * (std::conj(n) * Jp12(col, mo) + n * Jm12(col, mo)) / kI).real();
+        for (int s = 0; s < 2; ++s) {
+          const Stencil& st = stencils_[s][col];
+          for (int a = 0; a < 3; ++a)
+            double_factor[s](st.index[a]) += (mo == 0 ? st.first[a] : st.second[a]) * (s == 0 ? d0 : d1);
+        }
+      }
+    }
+  }
+  // The slope and curvature of phi on every segment (quadratic shape), per column of phi.
+  auto shape_terms = [&](int s, const Eigen::MatrixXcd& phi, Eigen::MatrixXcd& slope, Eigen::MatrixXcd& curve) {
+    slope.setZero(phi.rows(), phi.cols()), curve.setZero(phi.rows(), phi.cols());
+    for (int j = 0; j < N; ++j) {
+      const Stencil& st = stencils_[s][j];
+      for (int a = 0; a < 3; ++a) {
+        slope.row(j) += st.first[a] * phi.row(st.index[a]);
+        curve.row(j) += st.second[a] * phi.row(st.index[a]);
+      }
+    }
+  };
 
   double worst = 1.0;
   // Returns the potentials at the body midpoints and M^+ for every right-hand side.
@@ -580,6 +859,11 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
       const Eigen::RowVectorXcd wq = real_times(single_factor[s].transpose(), q);
       Eigen::MatrixXcd rhs = real_times(single_re[s], q);
       rhs += kI * f.cast<cdouble>() * wq;
+      if (quadratic && s == 1) {  // roll's linear part: int G t n_4' ds
+        cdouble imag = 0.0;
+        for (int j = 0; j < N; ++j) imag += 2.0 * kPi * ((Jp12(j, 0) - Jm12(j, 0)) / kI).real() * roll_rate_(j);
+        rhs.col(1) += (rankine_roll_rate_ + wave_roll_rate).cast<cdouble>() + kI * imag * f.cast<cdouble>();
+      }
       double cond = 1.0;
       if (M == 0) {  // square: LU
         const Eigen::MatrixXcd A = Ar.cast<cdouble>() + kI * (f * d.transpose()).cast<cdouble>();
@@ -629,12 +913,19 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
         throw NumericalError(section_.name + ": singular close-fit system at omega = " + format_number(omega) +
                              " rad/s (condition estimate " + format_number(cond) + ")");
       m_plus.resize(q.cols());
+      Eigen::MatrixXcd slope, curve;
+      if (quadratic) shape_terms(s, phi, slope, curve);
       for (int r = 0; r < q.cols(); ++r) {
         cdouble acc = 0.0;
         for (int j = 0; j < N; ++j) {
           const cdouble n = to_complex(segments_.normals[j]);
-          acc += (q(j, r) - kI * nu * std::conj(n) * phi(j, r)) * Jp(j) +
-                 sign * (q(j, r) + kI * nu * n * phi(j, r)) * Jm(j);
+          cdouble jp = phi(j, r) * Jp(j), jm = phi(j, r) * Jm(j);  // int phi e^{...} ds
+          if (quadratic) {
+            jp += slope(j, r) * Jp12(j, 0) + curve(j, r) * Jp12(j, 1);
+            jm += slope(j, r) * Jm12(j, 0) + curve(j, r) * Jm12(j, 1);
+          }
+          acc += q(j, r) * Jp(j) - kI * nu * std::conj(n) * jp + sign * (q(j, r) * Jm(j) + kI * nu * n * jm);
+          if (quadratic && s == 1 && r == 1) acc += roll_rate_(j) * (Jp12(j, 0) + sign * Jm12(j, 0));
         }
         m_plus(r) = acc / (2.0 * kPi);
       }
@@ -686,22 +977,41 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
     nk(i, kRoll) = 2.0 * L * (-(z - z0) * ny + y * nz);
   }
   // F_j = i omega rho int phi_k n_j ds with phi_k = i omega psi_k:  a = -rho Re Q, b = rho omega Im Q.
+  // The integrals of the potential's shape: force_weights_ of the mode's symmetry.
   Eigen::Vector3cd m_plus;
   m_plus << m_anti(0), m_sym(0), m_anti(1);
-  detail::set_radiation_results(nk.transpose().cast<cdouble>() * psi, m_plus, omega, env, out);
+  const Eigen::MatrixXcd W_sym = force_weights_[0].cast<cdouble>(), W_anti = force_weights_[1].cast<cdouble>();
+  Eigen::Matrix3cd Q;
+  Q.col(kSway) = W_anti * psi.col(kSway);
+  Q.col(kHeave) = W_sym * psi.col(kHeave);
+  Q.col(kRoll) = W_anti * psi.col(kRoll);
+  detail::set_radiation_results(Q, m_plus, omega, env, out);
 
   // Exciting force on the fixed section: F_j = i omega rho int (phi_I + phi_D) n_j ds.
   const cdouble iwr = kI * omega * rho;
   out.froude_krylov(kHeave) = iwr * nk.col(kHeave).cast<cdouble>().dot(phi_inc_sym);
   out.froude_krylov(kSway) = iwr * nk.col(kSway).cast<cdouble>().dot(phi_inc_anti);
   out.froude_krylov(kRoll) = iwr * nk.col(kRoll).cast<cdouble>().dot(phi_inc_anti);
+  if (quadratic) {  // exact on the segments, as the radiation forces: e^{nu z -/+ i nu y} = e^{-i nu c}, e^{i nu conj c}
+    Eigen::Vector3cd fk = Eigen::Vector3cd::Zero();
+    for (int i = 0; i < N; ++i) {
+      const double ny = segments_.normals[i].x(), nz = segments_.normals[i].y();
+      const double n4 = -(mid[i].y() - z0) * ny + mid[i].x() * nz;
+      const cdouble sym = kI * gw * 0.5 * (Jm(i) + Jp(i));
+      const cdouble anti0 = gw * (Jp(i) - Jm(i)) / (2.0 * kI), anti1 = gw * (Jp12(i, 0) - Jm12(i, 0)) / (2.0 * kI);
+      fk(kHeave) += 2.0 * nz * sym;
+      fk(kSway) += 2.0 * ny * anti0;
+      fk(kRoll) += 2.0 * (n4 * anti0 + roll_rate_(i) * anti1);
+    }
+    out.froude_krylov = iwr * fk;
+  }
   Eigen::VectorXcd phi_d_sym = Eigen::VectorXcd::Zero(N), phi_d_anti = Eigen::VectorXcd::Zero(N);
   if (options_.diffraction) {
     phi_d_sym = phi_sym.col(1);
     phi_d_anti = phi_anti.col(2);
-    out.diffraction(kHeave) = iwr * nk.col(kHeave).cast<cdouble>().dot(phi_d_sym);
-    out.diffraction(kSway) = iwr * nk.col(kSway).cast<cdouble>().dot(phi_d_anti);
-    out.diffraction(kRoll) = iwr * nk.col(kRoll).cast<cdouble>().dot(phi_d_anti);
+    out.diffraction(kHeave) = iwr * W_sym.row(kHeave).transpose().dot(phi_d_sym) ;
+    out.diffraction(kSway) = iwr * W_anti.row(kSway).transpose().dot(phi_d_anti);
+    out.diffraction(kRoll) = iwr * W_anti.row(kRoll).transpose().dot(phi_d_anti);
     out.exciting = out.froude_krylov + out.diffraction;
   } else {
     out.exciting = out.haskind;
@@ -712,6 +1022,20 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
     throw NumericalError(section_.name + ": non-finite close-fit result at omega = " + format_number(omega) + " rad/s");
   if (potentials) {
     potentials->omega = omega;
+    if (quadratic) {  // segment means of the quadratic: phi_j + b_j L_j^2 / 12
+      Eigen::MatrixXcd slope, curve, mean_sym, mean_anti;
+      Eigen::MatrixXcd anti(N, 3), sym(N, 1);
+      anti << psi.col(kSway), psi.col(kRoll), phi_d_anti;
+      sym.col(0) = phi_d_sym;
+      shape_terms(1, anti, slope, curve);
+      for (int i = 0; i < N; ++i) anti.row(i) += curve.row(i) * (segments_.lengths[i] * segments_.lengths[i] / 12.0);
+      shape_terms(0, phi_sym.leftCols(1), slope, curve);
+      for (int i = 0; i < N; ++i) psi(i, kHeave) += curve(i, 0) * (segments_.lengths[i] * segments_.lengths[i] / 12.0);
+      shape_terms(0, sym, slope, curve);
+      for (int i = 0; i < N; ++i) sym.row(i) += curve.row(i) * (segments_.lengths[i] * segments_.lengths[i] / 12.0);
+      psi.col(kSway) = anti.col(0), psi.col(kRoll) = anti.col(1);
+      phi_d_anti = anti.col(2), phi_d_sym = sym.col(0);
+    }
     potentials->radiation = psi;
     potentials->diffraction.resize(N, 2);
     potentials->diffraction.col(0) = phi_d_sym + phi_d_anti;
@@ -730,16 +1054,13 @@ SectionHydrodynamics FrankSolver::infinite_frequency(const Environment& env) con
   // pi phi + int phi dG/dn ds = int G q ds with the Rankine parts only (the body rows; the
   // interior-waterline rows vanish identically since r1 = r2 on z = 0). Potential form for
   // both formulations: the rigid-lid-free (phi = 0) interior problem has no eigenvalues.
-  Eigen::MatrixXd q_sym(N, 1), q_anti(N, 2), nk(N, 3);
+  Eigen::MatrixXd q_sym(N, 1), q_anti(N, 2);
   for (int i = 0; i < N; ++i) {
     const double y = segments_.midpoints[i].x(), z = segments_.midpoints[i].y();
     const double ny = segments_.normals[i].x(), nz = segments_.normals[i].y();
     q_sym(i, 0) = nz;
     q_anti(i, 0) = ny;
     q_anti(i, 1) = -(z - z0) * ny + y * nz;
-    nk(i, kSway) = 2.0 * segments_.lengths[i] * ny;
-    nk(i, kHeave) = 2.0 * segments_.lengths[i] * nz;
-    nk(i, kRoll) = 2.0 * segments_.lengths[i] * q_anti(i, 1);
   }
   Eigen::MatrixXd phi_sym, phi_anti;
   double worst = 1.0;
@@ -750,11 +1071,16 @@ SectionHydrodynamics FrankSolver::infinite_frequency(const Environment& env) con
     const double rcond = lu.rcond();
     worst = std::max(worst, rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity());
     if (!(rcond > 1e-15)) throw NumericalError(section_.name + ": singular infinite-frequency system");
-    (s == 0 ? phi_sym : phi_anti) = lu.solve(rankine_single_[s].topRows(N) * (s == 0 ? q_sym : q_anti));
+    Eigen::MatrixXd rhs = rankine_single_[s].topRows(N) * (s == 0 ? q_sym : q_anti);
+    if (s == 1 && rankine_roll_rate_.size() > 0) rhs.col(1) += rankine_roll_rate_.head(N);  // quadratic shape
+    (s == 0 ? phi_sym : phi_anti) = lu.solve(rhs);
   }
   Eigen::MatrixXd psi(N, 3);
   psi.col(kSway) = phi_anti.col(0), psi.col(kHeave) = phi_sym.col(0), psi.col(kRoll) = phi_anti.col(1);
-  const Eigen::Matrix3d Q = nk.transpose() * psi;
+  Eigen::Matrix3d Q;
+  Q.col(kSway) = force_weights_[1] * psi.col(kSway);
+  Q.col(kHeave) = force_weights_[0] * psi.col(kHeave);
+  Q.col(kRoll) = force_weights_[1] * psi.col(kRoll);
   for (int j = 0; j < 3; ++j)
     for (int k = 0; k < 3; ++k) out.added_mass(j, k) = ((j == kHeave) == (k == kHeave)) ? -env.rho * Q(j, k) : 0.0;
   out.condition = worst;
@@ -772,7 +1098,10 @@ SectionResult FrankSolver::solve(const std::vector<double>& omegas, const Enviro
   const bool source = options_.formulation == Formulation::source;
   {
     std::ostringstream m;
-    m << "close-fit (Frank 1967), " << (source ? "source strengths" : "potential (Green's identity)")
+    m << "close-fit (Frank 1967), "
+      << (source ? "source strengths"
+                 : options_.shape == PotentialShape::quadratic ? "potential (Green's identity), quadratic on each segment"
+                                                                : "potential (Green's identity)")
       << " on " << segments_.size() << " segments of the half contour ("
       << (options_.spacing == Spacing::cosine ? "cosine" : "uniform") << " spacing, "
       << segments_.corners.size() << " corners kept)";

@@ -159,7 +159,8 @@ struct SectionHydrodynamics {
 /// and 60, summed into the exciting forces in eqs. 18-19 and 56-58; STF's psi_j is per unit
 /// displacement, i omega times this one). psi_k is the potential for unit
 /// velocity amplitude of mode k: phi_k = i omega xi_k psi_k, d psi_k / dn = n_k on the body.
-/// Values at the segment midpoints of the result's Segments (right half; on the mirrored
+/// Values at the segment midpoints of the result's Segments (PotentialShape::quadratic: the
+/// means over the segments, so that sum psi n_j L gives the forces) (right half; on the mirrored
 /// half psi(-y) = -psi(y) for sway and roll, +psi(y) for heave).
 struct SectionPotentials {
   double omega = 0.0;
@@ -213,6 +214,22 @@ enum class Formulation {
   source,     ///< Frank (1967): unknown source strength per segment
 };
 
+/// How the potential varies along each segment in the potential formulation (the unknowns
+/// are always the values at the segment midpoints, where the equations are collocated).
+enum class PotentialShape {
+  /// Constant on each segment: the classical low-order panel method (default). Error ~1/N^2,
+  /// with a large constant for roll of a box: b44 changes 0.7-0.85 % from 32 to 64 segments.
+  constant,
+  /// Quadratic on each segment through the midpoint values of it and its neighbours on the
+  /// same smooth piece (the mirror image at the keel), every segment integral exact for it,
+  /// roll's n_4 linear along a segment. Opt-in: on straight-sided sections (box, V) every
+  /// coefficient changes < 0.06 % from 32 to 64 segments (b44 of the box 0.02 %, error
+  /// ~1/N^2.6); on curved sections it gains nothing (the flat segments' geometry error
+  /// dominates) and is 0.1-0.2 % further from Ursell/the multipoles at omega^2 R/g = 3 with 32
+  /// segments (docs/frank.md). The potentials handed out are then segment means.
+  quadratic,
+};
+
 enum class IrregularFrequencyFix {
   none,                ///< the original equations: wrong near the interior eigenfrequencies
   interior_waterline,  ///< extra conditions on the interior waterline z = 0, |y| < B/2 (default)
@@ -221,6 +238,7 @@ enum class IrregularFrequencyFix {
 struct FrankOptions {
   int segments = 32;              ///< N straight segments on the half contour (4..2000)
   Formulation formulation = Formulation::potential;
+  PotentialShape shape = PotentialShape::constant;  ///< potential formulation only
   Spacing spacing = Spacing::cosine;
   double corner_angle_deg = 25.0; ///< contour turning above this is a corner (kept as a node)
   /// potential: Green's identity = 0 at points of the interior waterline, all equations
@@ -294,6 +312,20 @@ class FrankSolver {
   // into real and imaginary parts: the power-series points of a frequency are a prefix.
   std::vector<int> pair_order_[2];
   std::vector<double> pair_abs_[2], pair_xr_[2], pair_xi_[2];
+  // PotentialShape::quadratic: on segment j, phi(t) = phi_j + a_j t + b_j t^2 (t the girth from
+  // its midpoint), a_j = sum first[m] phi[index[m]], b_j = sum second[m] phi[index[m]], for
+  // the symmetric [0] and antisymmetric [1] problems (the mirror image enters at the keel).
+  struct Stencil {
+    int index[3] = {0, 0, 0};
+    double first[3] = {0.0, 0.0, 0.0}, second[3] = {0.0, 0.0, 0.0};
+  };
+  std::vector<Stencil> stencils_[2];
+  // Roll's normal velocity n_4 varies linearly along a segment, at roll_rate_ per metre: the
+  // Rankine part of int G (t roll_rate_) ds at every collocation point (antisymmetric).
+  Eigen::VectorXd roll_rate_, rankine_roll_rate_;
+  // Per problem, 3 x N: int n_j phi ds over the whole contour = force_weights_.row(j) * phi
+  // (the midpoint rule for constant phi; with the quadratic shape, exact for it).
+  Eigen::MatrixXd force_weights_[2];
 };
 
 /// Convenience: FrankSolver(section, options).solve(omegas, env).
