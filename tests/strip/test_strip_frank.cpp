@@ -357,6 +357,64 @@ TEST(Frank, ConvergesWithTheNumberOfSegments) {
   }
 }
 
+// PotentialShape::quadratic (opt-in): on straight-sided sections every coefficient, roll and
+// the sway-roll coupling included, changes by less than 0.5 % from 32 to 64 segments (the
+// issue's criterion, which the constant shape misses for the box's b44: 0.70-0.85 %), and its
+// roll coefficients change less than the constant shape's (printed side by side).
+TEST(Frank, QuadraticShapeConvergesFasterOnStraightSides) {
+  const Environment env = water();
+  const char* names[] = {"a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24"};
+  auto values = [&](const Section& s, int n, PotentialShape shape, double kt, double* v) {
+    FrankOptions o = segments(n);
+    o.shape = shape;
+    const SectionHydrodynamics h = FrankSolver(s, o).solve(std::sqrt(kt * env.g), env);
+    for (int k = 0; k < 3; ++k) v[2 * k] = h.added_mass(k, k), v[2 * k + 1] = h.damping(k, k);
+    v[6] = h.added_mass(kSway, kRoll), v[7] = h.damping(kSway, kRoll);
+  };
+  for (const Section& s : {rectangle(), triangle()}) {
+    std::printf("  %s: change 32 -> 64 segments, quadratic / constant shape\n  omega^2T/g", s.name.c_str());
+    for (const char* n : names) std::printf("  %-16s", n);
+    std::printf("\n");
+    for (double kt : {0.2, 0.8, 1.5}) {
+      double q32[8], q64[8], c32[8], c64[8];
+      values(s, 32, PotentialShape::quadratic, kt, q32);
+      values(s, 64, PotentialShape::quadratic, kt, q64);
+      values(s, 32, PotentialShape::constant, kt, c32);
+      values(s, 64, PotentialShape::constant, kt, c64);
+      std::printf("  %9.1f", kt);
+      for (int k = 0; k < 8; ++k) {
+        const double dq = rel(q64[k], q32[k]), dc = rel(c64[k], c32[k]);
+        std::printf("  %6.3f%% %6.3f%% ", 100 * dq, 100 * dc);
+        EXPECT_LT(dq, 0.005) << s.name << " " << names[k] << " at " << kt;
+        if (k >= 4) {
+          EXPECT_LT(dq, 0.5 * dc) << s.name << " " << names[k] << " at " << kt;
+        }
+      }
+      std::printf("\n");
+    }
+  }
+  // The infinite-frequency limit and the potentials follow the same shape.
+  FrankOptions o = segments(32);
+  o.shape = PotentialShape::quadratic;
+  o.potentials = true;
+  const FrankSolver solver(rectangle(), o);
+  const double omega = std::sqrt(0.8 * env.g);
+  SectionPotentials pot;
+  const SectionHydrodynamics h = solver.solve(omega, env, &pot);
+  cdouble q22 = 0.0;
+  for (int i = 0; i < solver.segments().size(); ++i)
+    q22 += pot.radiation(i, kSway) * solver.segments().normals[i].x() * 2.0 * solver.segments().lengths[i];
+  EXPECT_NEAR(-env.rho * q22.real(), h.added_mass(kSway, kSway), 1e-9 * h.added_mass(kSway, kSway));
+  EXPECT_NE(solver.solve(std::vector<double>{omega}, env).summary.method.find("quadratic"), std::string::npos);
+  FrankOptions o128 = o;
+  o128.segments = 128;
+  const double inf32 = solver.infinite_frequency(env).added_mass(kRoll, kRoll);
+  const double inf128 = FrankSolver(rectangle(), o128).infinite_frequency(env).added_mass(kRoll, kRoll);
+  std::printf("  rectangle a44(inf), quadratic: 32 segments %.6g, 128 segments %.6g (%.4f %%)\n", inf32, inf128,
+              100 * rel(inf32, inf128));
+  EXPECT_LT(rel(inf32, inf128), 0.005);
+}
+
 // Sign conventions (e^{+i omega t}): damping positive, a24 = a42, roll axis by the rigid-body
 // transform, long-wave exciting forces.
 TEST(Frank, SignConventionsAndReciprocity) {
