@@ -1,5 +1,6 @@
 // seakeep section SECTION.csv (--omega-rad-s W1,W2,... | --nondim-range MIN MAX N)
-//                 [--method frank|lewis] [--segments N] [--rho R] [--g G] --out DIR [--no-plots]
+//                 [--method frank|lewis] [--segments N] [--shape constant|quadratic] [--rho R] [--g G]
+//                 --out DIR [--no-plots]
 // seakeep section CASE.toml --station X_M --out DIR [same options; frequencies default to the case's]
 // Sectional added mass and damping of one symmetric section in deep water (Frank close-fit or
 // Lewis form + Ursell-Tasai multipoles): section_coefficients.csv, section_contour.csv and
@@ -25,9 +26,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: seakeep section SECTION.csv (--omega-rad-s W1,W2,... | --nondim-range MIN MAX N) "
-    "[--method frank|lewis] [--segments N] [--rho R] [--g G] --out DIR [--no-plots]\n"
+    "[--method frank|lewis] [--segments N] [--shape constant|quadratic] [--rho R] [--g G] --out DIR [--no-plots]\n"
     "       seakeep section CASE.toml --station X_M --out DIR [--omega-rad-s ... | --nondim-range ...] "
-    "[--method frank|lewis] [--segments N]";
+    "[--method frank|lewis] [--segments N] [--shape constant|quadratic]";
 
 std::vector<double> omega_list(const std::string& text) {
   std::vector<double> omegas;
@@ -63,7 +64,7 @@ std::vector<double> nondim_range(const std::vector<std::string>& v, double beam,
 int run_section(const Arguments& arguments) {
   const ParsedArgs args =
       parse_args(arguments,
-                 {{"--omega-rad-s", 1}, {"--nondim-range", 3}, {"--method", 1}, {"--segments", 1}, {"--rho", 1},
+                 {{"--omega-rad-s", 1}, {"--nondim-range", 3}, {"--method", 1}, {"--segments", 1}, {"--shape", 1}, {"--rho", 1},
                   {"--g", 1}, {"--out", 1}, {"--station", 1}, {"--no-plots", 0}},
                  "section");
   if (args.positional.size() != 1) throw UsageError(kUsage);
@@ -72,6 +73,11 @@ int run_section(const Arguments& arguments) {
   const std::string method = args.value("--method").value_or("frank");
   if (method != "frank" && method != "lewis")
     throw UsageError("seakeep section: --method must be frank or lewis, not '" + method + "'");
+  const std::string shape = args.value("--shape").value_or("constant");
+  if (shape != "constant" && shape != "quadratic")
+    throw UsageError("seakeep section: --shape must be constant or quadratic, not '" + shape + "'");
+  if (args.has("--shape") && method != "frank")
+    throw UsageError("seakeep section: --shape is for --method frank (how the potential varies along a segment)");
   if (args.has("--omega-rad-s") && args.has("--nondim-range"))
     throw UsageError("seakeep section: give either --omega-rad-s or --nondim-range, not both");
   const bool is_case = input.extension() == ".toml";
@@ -129,6 +135,9 @@ int run_section(const Arguments& arguments) {
       if (n != std::floor(n)) throw InputError({"command line", 0}, "--segments", *args.value("--segments"), "must be a whole number");
       options.segments = static_cast<int>(n);
     }
+    // quadratic: second order on straight-sided sections (box, V), nothing gained on curved
+    // ones (strip/section.hpp, PotentialShape).
+    options.shape = shape == "quadratic" ? strip::PotentialShape::quadratic : strip::PotentialShape::constant;
     options.validate();
     result = strip::FrankSolver(section, options).solve(omegas, env);
   } else {

@@ -81,6 +81,34 @@ TEST(SectionCli, LewisMethodAgreesWithFrankOnASemicircle) {
     for (int c : {2, 3, 4, 5}) EXPECT_NEAR(fb[i][c] / fa[i][c], 1.0, 0.005) << "row " << i << " column " << c;
 }
 
+// --shape quadratic: the rectangle B/T = 2's roll damping at 32 segments within 0.1 % of
+// 256 constant segments (the constant shape at 32 is ~1 % high: docs/frank.md), and the
+// method line says which shape ran.
+TEST(SectionCli, QuadraticShapeOnTheRectangle) {
+  const std::string rect = kExamples + "rectangle_b2_t1.csv --omega-rad-s 2.8,3.9 --no-plots";
+  const auto q = dir() / "quadratic", c = dir() / "constant", fine = dir() / "constant256";
+  const seakeep::test::CliRun r = run(rect + " --shape quadratic --out " + q.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(run(rect + " --out " + c.string()).code, 0);
+  ASSERT_EQ(run(rect + " --segments 256 --out " + fine.string()).code, 0);
+  const auto rq = coefficient_rows(q / "section_coefficients.csv"), rc = coefficient_rows(c / "section_coefficients.csv"),
+             rf = coefficient_rows(fine / "section_coefficients.csv");
+  ASSERT_EQ(rq.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    const double eq = rq[i][7] / rf[i][7] - 1.0, ec = rc[i][7] / rf[i][7] - 1.0;
+    std::printf("  rectangle b44 at omega %.1f rad/s, 32 segments vs 256 constant: quadratic %+.3f %%, constant %+.3f %%\n",
+                rq[i][0], 100 * eq, 100 * ec);
+    EXPECT_LT(std::abs(eq), 1e-3);
+    EXPECT_GT(std::abs(ec), 5.0 * std::abs(eq));
+  }
+  std::ifstream csv(q / "section_coefficients.csv");
+  const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("quadratic on each segment"), std::string::npos) << text;
+  const auto out = (dir() / "bad_shape").string();
+  EXPECT_EQ(run(rect + " --shape linear --out " + out).code, 2);
+  EXPECT_EQ(run(rect + " --shape quadratic --method lewis --out " + out).code, 2);
+}
+
 TEST(SectionCli, CaseStationAndOptions) {
   const std::string toml = write("box.toml", "[hull]\nbuiltin = \"box\"\nlength = 50\nbeam = 10\ndepth = 8\ndraft = 5\n"
                                              "[environment]\nrho = 1000\n[conditions]\nomega_rad_s = [0.5, 1.0]\n");
