@@ -457,13 +457,22 @@ FrankSolver::FrankSolver(Section section, const FrankOptions& options)
   }
   // The first and second moments of the Rankine double layer, carried to the unknowns by the
   // stencils: rankine_double_ then multiplies the midpoint values directly.
+  // Segment j in its own frame: half-length h, unit direction e, midpoint mid, and the same
+  // for its mirror image in y = 0 (em, mm).
+  struct Frame {
+    double h;
+    cdouble e, mid, em, mm;
+  };
+  auto frame = [&](int j) {
+    const cdouble c1 = to_complex(segments_.nodes[j]), c2 = to_complex(segments_.nodes[j + 1]);
+    const double h = 0.5 * segments_.lengths[j];
+    const cdouble e = (c2 - c1) / (2.0 * h), mid = 0.5 * (c1 + c2);
+    return Frame{h, e, mid, -std::conj(e), -std::conj(mid)};
+  };
   for (int p = 0; p < N + M; ++p) {
     const cdouble w = field_[p];
     for (int j = 0; j < N; ++j) {
-      const cdouble c1 = to_complex(segments_.nodes[j]), c2 = to_complex(segments_.nodes[j + 1]);
-      const double h = 0.5 * segments_.lengths[j];
-      const cdouble e = (c2 - c1) / (2.0 * h), mid = 0.5 * (c1 + c2);
-      const cdouble em = -std::conj(e), mm = -std::conj(mid);  // the mirror image
+      const auto [h, e, mid, em, mm] = frame(j);
       const std::array<double, 3> d = log_double_moments(w, mid, e, h, p == j),
                                   di = log_double_moments(std::conj(w), mid, e, h, false),
                                   m = log_double_moments(w, mm, em, h, false),
@@ -489,10 +498,7 @@ FrankSolver::FrankSolver(Section section, const FrankOptions& options)
   for (int p = 0; p < N + M; ++p) {
     const cdouble w = field_[p];
     for (int j = 0; j < N; ++j) {
-      const cdouble c1 = to_complex(segments_.nodes[j]), c2 = to_complex(segments_.nodes[j + 1]);
-      const double h = 0.5 * segments_.lengths[j];
-      const cdouble e = (c2 - c1) / (2.0 * h), mid = 0.5 * (c1 + c2);
-      const cdouble em = -std::conj(e), mm = -std::conj(mid);
+      const auto [h, e, mid, em, mm] = frame(j);
       const double direct = log_single_moment(w, mid, e, h) - log_single_moment(std::conj(w), mid, e, h);
       const double mirror = log_single_moment(w, mm, em, h) - log_single_moment(std::conj(w), mm, em, h);
       rankine_roll_rate_(p) += (direct - mirror) * roll_rate_(j);  // antisymmetric
