@@ -137,7 +137,10 @@ TEST(SectionCli, BadSectionsAndArgumentsAreReported) {
   for (const Bad& b : {Bad{"crossing.csv", "y_m,z_m\n0,-2\n2,-1\n2,-2\n0.5,-0.5\n1,0\n", "crosses itself"},
                        Bad{"below.csv", "y_m,z_m\n0,-1\n1,-1.5\n1,0\n", ":3: point 2"},
                        Bad{"zero_draft.csv", "y_m,z_m\n0,0\n1,0\n", "zero draft"},
-                       Bad{"text.csv", "y_m,z_m\n0,-1\nx,0\n", "not a number"}}) {
+                       Bad{"text.csv", "y_m,z_m\n0,-1\nx,0\n", "not a number"},
+                       // found by fuzzing: NaN coefficients with exit 0, a crash
+                       Bad{"tiny.csv", "y_m,z_m\n0,-1e-150\n1e-150,-1e-150\n1e-150,0\n", ":2: z_m = -1e-150: the section's size"},
+                       Bad{"huge.csv", "y_m,z_m\n0,-1e150\n2e150,-1e150\n2e150,0\n", ":3: y_m = 2e150: the section's size"}}) {
     const seakeep::test::CliRun r = run(write(b.file, b.text) + " --omega-rad-s 1 --out " + out);
     EXPECT_EQ(r.code, 3) << b.file << ": " << r.err;
     EXPECT_NE(r.err.find(b.expect), std::string::npos) << b.file << ": " << r.err;
