@@ -202,7 +202,10 @@ void read_mass(const std::optional<CaseTable>& t, Case& c) {
   // A centre of gravity or a radius of gyration 100 hull sizes away, or a mass 1000 times
   // the displacement, is an input error, not a body (kg = 1e308 overflowed to NaN RAOs).
   if (t) {
-    const double size = std::max({c.hull.lpp, bwl, c.hull.draft});
+    // A mesh hull's size is known only from its lpp when given (its draft alone would be a
+    // poor measure: a 1000 m platform of 1 m draft); its mass is checked by the panel case,
+    // which has the mesh's hydrostatics.
+    const double size = c.hull_kind == "mesh" ? c.hull.lpp : std::max({c.hull.lpp, bwl, c.hull.draft});
     const double limit = size > 0.0 ? 100.0 * size : 1e4;
     auto bounded = [&](const char* key, double v) {
       if (t->has(key) && std::abs(v) > limit)

@@ -217,6 +217,34 @@ TEST(Mesh, AMeshFileLidAcrossTheSymmetryPlanesIsReplaced) {
   EXPECT_TRUE(warned);
 }
 
+// The mass-block ranges for a mesh hull: the mass against the mesh's displacement (a mass
+// of 1e308 kg had run to NaN RAOs with exit 0), and radii of gyration measured against lpp
+// when given, not against the draft (a 1000 m platform of 1 m draft was refused kyy = 289 m).
+TEST(Mesh, MassRangesOfAMeshHull) {
+  const std::string gdf = std::string(SEAKEEP_SOURCE_DIR) + "/examples/hemisphere.gdf";
+  const std::string text = "[hull]\nmesh = \"" + gdf + "\"\n[mass]\nmass = MASS\nlcg = 0\nkg = 0.6\nkxx = 0.5\nkyy = 0.5\n"
+                           "kzz = 0.5\n[conditions]\nheadings_deg = [180.0]\nomega_rad_s = [1.0]\n";
+  auto with_mass = [&](const std::string& m) { return std::string(text).replace(text.find("MASS"), 4, m); };
+  EXPECT_NO_THROW(read_panel_case(offsets::read_case_string(with_mass("2146.755"), "mesh.toml")));
+  for (const char* bad : {"1e308", "1e-6"}) {
+    try {
+      read_panel_case(offsets::read_case_string(with_mass(bad), "mesh.toml"));
+      ADD_FAILURE() << "mass = " << bad << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("mesh.toml:4: mass.mass"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("times the mesh's displacement"), std::string::npos) << e.what();
+    }
+  }
+  // A long flat platform (1000 x 120 x 1 m) as a mesh with draft given: kyy = 289 m is fine.
+  Mesh raft = mesh_hull(offsets::box_barge(1000.0, 120.0, 1.0, 3.0), MeshOptions{});
+  raft.lid.clear();
+  write_gdf(output("raft.gdf"), raft);
+  const std::string raft_text = "[hull]\nmesh = \"" + output("raft.gdf").string() +
+                                "\"\ndraft = 1.0\n[mass]\nmass = 1.23e8\nlcg = 0\nkg = 1\nkxx = 35\nkyy = 289\nkzz = 289\n"
+                                "[conditions]\nheadings_deg = [180.0]\nomega_rad_s = [0.5]\n";
+  EXPECT_NO_THROW(read_panel_case(offsets::read_case_string(raft_text, "raft.toml")));
+}
+
 TEST(Mesh, GdfRoundTripAndVtk) {
   const Mesh mesh = mesh_hull(offsets::box_barge(20.0, 6.0, 2.0, 4.0), MeshOptions{});
   write_gdf(output("box.gdf"), mesh);
@@ -279,6 +307,26 @@ TEST(Mesh, BadFilesAreInputErrors) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().line, 3);
   }
+  // Found by fuzzing: a mesh scaled by 1e150 gave NaN hydrostatics with exit 0; ULEN = 1e308 or
+  // 1e-300 was reported as "no panels below z = 0". The file, the line and the value are named.
+  auto message_of = [&](const std::filesystem::path& f, const std::string& text) {
+    std::ofstream(f) << text;
+    try {
+      read_mesh(f);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string quad = "0 0 -1 1 0 -1 1 1 -1 0 1 -1\n";
+  const std::string huge = message_of(file, "huge\n1 9.81\n0 0\n1\n0 0 -1 1e150 0 -1 1 1 -1 0 1 -1\n");
+  EXPECT_NE(huge.find("bad.gdf:5: vertex = 1e150: vertex coordinates must lie within +-1e4 m"), std::string::npos) << huge;
+  const std::string ulen = message_of(file, "ulen\n1e308 9.81\n0 0\n1\n" + quad);
+  EXPECT_NE(ulen.find("bad.gdf:5: vertex = 1 (times ULEN = 1e308)"), std::string::npos) << ulen;
+  const std::string tiny = message_of(file, "tiny\n1e-300 9.81\n0 0\n1\n" + quad);
+  EXPECT_NE(tiny.find("bad.gdf:5: mesh size = 1e-300 m"), std::string::npos) << tiny;
+  const std::string node = message_of(output("bad.dat"), "2 0\n1 0 0 -1\n2 1e150 0 -1\n3 1 1 -1\n4 0 1 -1\n0 0 0 0\n1 2 3 4\n0 0 0 0\n");
+  EXPECT_NE(node.find("bad.dat:3: x = 1e150: vertex coordinates must lie within"), std::string::npos) << node;
   EXPECT_THROW(read_mesh(output("missing.gdf")), InputError);
   EXPECT_THROW(read_mesh(output("mesh.stl")), InputError);
 }
