@@ -11,6 +11,12 @@
 #include "seakeep/offsets/hull.hpp"
 
 namespace seakeep::offsets {
+namespace {
+
+constexpr double kMaxOffsetOverLpp = 1e4;  // |x|, y, |z| at most this times lpp
+constexpr double kMinSpanOverLpp = 1e-4;   // last minus first station x at least this times lpp
+
+}  // namespace
 
 Hull read_offsets_csv(const std::filesystem::path& file, double lpp, double draft) {
   const CsvFile csv = read_csv(file, {"station", "x_m", "y_m", "z_m"});
@@ -31,6 +37,15 @@ Hull read_offsets_csv(const std::filesystem::path& file, double lpp, double draf
     const double y = parse_number(row.fields[2], where, "y_m");
     const double z = parse_number(row.fields[3], where, "z_m");
     if (label.empty()) throw InputError(where, "station", "", "empty station label");
+    // Offsets beyond 1e4 Lpp are no hull of this length (the builtin forms allow the same
+    // proportions): y = 1e308 passed and overflowed the hydrostatics to inf and the RAOs to NaN.
+    for (int c = 1; c <= 3; ++c) {
+      const double v = c == 1 ? x : (c == 2 ? y : z);
+      if (std::abs(v) > kMaxOffsetOverLpp * lpp)
+        throw InputError(where, csv.header[static_cast<std::size_t>(c)], row.fields[static_cast<std::size_t>(c)],
+                         "offsets must lie within " + format_number(kMaxOffsetOverLpp) + " times lpp (" +
+                             format_number(kMaxOffsetOverLpp * lpp) + " m)");
+    }
     if (y < 0.0) throw InputError(where, "y_m", row.fields[2], "negative half-breadth");
     if (hull.stations.empty() || label != current) {
       if (auto seen = first_line.find(label); seen != first_line.end())
@@ -73,6 +88,14 @@ Hull read_offsets_csv(const std::filesystem::path& file, double lpp, double draf
                      "a station needs at least 2 points, this one has 1");
   if (hull.stations.size() < 2)
     throw InputError({csv.path, 0}, "", "", "an offsets file needs at least two stations");
+  // A hull shorter than 1e-4 Lpp is no ship of this length (stations 1e-13 m apart gave NaN
+  // roll damping with exit 0).
+  const double span = hull.stations.back().x - hull.stations.front().x;
+  if (span < kMinSpanOverLpp * lpp)
+    throw InputError({csv.path, station_lines.back()}, "x_m", format_number(ap_x_from_ship(hull.stations.back().x, lpp)),
+                     "the stations span " + format_number(span) + " m (first station at x = " +
+                         format_number(ap_x_from_ship(hull.stations.front().x, lpp)) +
+                         " m): they must span at least 1/10000 of lpp (" + format_number(kMinSpanOverLpp * lpp) + " m)");
   if (draft >= highest_z)
     throw InputError({csv.path, 0}, "draft", format_number(draft),
                      "draft is above the deck (highest offset point z = " + format_number(highest_z) + " m)");

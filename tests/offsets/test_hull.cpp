@@ -175,6 +175,12 @@ TEST(OffsetsCsv, BadInputIsReportedWithFileLineAndValue) {
       {"fields.csv", h + "0,0,0\n", "fields.csv:2", "expected 4 fields"},
       {"header.csv", "station,x,y,z\n0,0,0,0\n", "header.csv:1", "expected the columns"},
       {"empty.csv", h, "empty.csv", "no points"},
+      // found by fuzzing: exit 0 with inf hydrostatics and NaN RAOs / roll damping
+      {"huge.csv", h + "0,0,0,0\n0,0,1e308,2\n1,5,0,0\n1,5,1,2\n", "huge.csv:3", "y_m = 1e308: offsets must lie within 10000 times lpp"},
+      {"deep.csv", h + "0,0,0,-1e308\n0,0,1,2\n1,5,0,0\n1,5,1,2\n", "deep.csv:2", "z_m = -1e308: offsets must lie within"},
+      {"far.csv", h + "0,0,0,0\n0,0,1,2\n1,1e6,0,0\n1,1e6,1,2\n", "far.csv:4", "x_m = 1e6: offsets must lie within"},
+      {"short.csv", h + "0,5,0,0\n0,5,1,2\n1,5.0000000000001,0,0\n1,5.0000000000001,1,2\n", "short.csv:4",
+       "the stations span 1.00364"},
   };
   for (const Case& c : cases) {
     const std::string message = offsets_error(c.name, c.text);
