@@ -44,6 +44,19 @@ double number(const Token& t, const std::string& file, const char* what) {
   return value;
 }
 
+// A body is a ship's or a model's: no vertex farther than 10 km from the origin and a size
+// (largest |coordinate|) of at least 0.1 mm. A mesh scaled by 1e150 gave NaN hydrostatics with
+// exit 0; ULEN = 1e308 overflowed every vertex to inf.
+constexpr double kMaxCoordinate = 1e4, kMinSize = 1e-4;  // m
+
+// A vertex coordinate (after the ULEN scale) within kMaxCoordinate.
+double coordinate(const Token& t, double value, const std::string& file, const char* what, const std::string& scale = "") {
+  if (!(std::abs(value) <= kMaxCoordinate))
+    throw InputError({file, t.line}, what, t.text + scale,
+                     "vertex coordinates must lie within +-1e4 m of the origin (here " + format_number(value) + " m)");
+  return value;
+}
+
 std::ifstream open(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError({file.string(), 0}, "mesh", file.string(), "cannot open the mesh file");
@@ -123,7 +136,11 @@ Mesh read_gdf_lines(const std::filesystem::path& file, std::vector<int>* lines) 
   for (std::size_t i = 0; i < n; ++i) {
     std::vector<Vector3d> v(4);
     for (int k = 0; k < 4; ++k)
-      for (int c = 0; c < 3; ++c) v[k](c) = ulen * number(t[12 * i + 3 * k + c], name, "vertex");
+      for (int c = 0; c < 3; ++c) {
+        const Token& token = t[12 * i + 3 * k + c];
+        v[k](c) = coordinate(token, ulen * number(token, name, "vertex"), name, "vertex",
+                             ulen == 1.0 ? "" : " (times ULEN = " + head[1][0].text + ")");
+      }
     mesh.panels.push_back(make_panel(v));
     if (lines) lines->push_back(t[12 * i].line);
   }
@@ -156,7 +173,9 @@ Mesh read_nemoh_lines(const std::filesystem::path& file, std::vector<int>* lines
     if (i + 3 >= t.size()) throw InputError({name, last_line}, "nodes", "", "node list not closed by a zero line");
     const double id = number(t[i], name, "node id");
     if (id == 0) break;
-    nodes.emplace_back(number(t[i + 1], name, "x"), number(t[i + 2], name, "y"), number(t[i + 3], name, "z"));
+    nodes.emplace_back(coordinate(t[i + 1], number(t[i + 1], name, "x"), name, "x"),
+                       coordinate(t[i + 2], number(t[i + 2], name, "y"), name, "y"),
+                       coordinate(t[i + 3], number(t[i + 3], name, "z"), name, "z"));
     ids.push_back(static_cast<int>(id));
   }
   i += 4;
@@ -201,6 +220,19 @@ Mesh read_mesh(const std::filesystem::path& file, std::vector<std::string>* warn
   } else {
     throw InputError({file.string(), 0}, "hull.mesh", file.string(),
                      "unknown mesh format: use a WAMIT .gdf or a NEMOH .dat file");
+  }
+  {
+    double size = 0.0;
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < mesh.panels.size(); ++i)
+      for (int k = 0; k < mesh.panels[i].vertex_count; ++k)
+        if (mesh.panels[i].vertices[k].cwiseAbs().maxCoeff() > size) {
+          size = mesh.panels[i].vertices[k].cwiseAbs().maxCoeff();
+          largest = i;
+        }
+    if (!mesh.panels.empty() && size < kMinSize)
+      throw InputError({file.string(), largest < lines.size() ? lines[largest] : 0}, "mesh size", format_number(size) + " m",
+                       "the body's largest vertex coordinate must be at least 1e-4 m (check the units and ULEN)");
   }
   const double tol = 1e-6 * std::max(1.0, mesh_size(mesh));
   if (mesh.symmetric_y)

@@ -322,7 +322,7 @@ TEST(Mesh, BadFilesAreInputErrors) {
   const std::string huge = message_of(file, "huge\n1 9.81\n0 0\n1\n0 0 -1 1e150 0 -1 1 1 -1 0 1 -1\n");
   EXPECT_NE(huge.find("bad.gdf:5: vertex = 1e150: vertex coordinates must lie within +-1e4 m"), std::string::npos) << huge;
   const std::string ulen = message_of(file, "ulen\n1e308 9.81\n0 0\n1\n" + quad);
-  EXPECT_NE(ulen.find("bad.gdf:5: vertex = 1 (times ULEN = 1e308)"), std::string::npos) << ulen;
+  EXPECT_NE(ulen.find("bad.gdf:5: vertex = -1 (times ULEN = 1e308)"), std::string::npos) << ulen;
   const std::string tiny = message_of(file, "tiny\n1e-300 9.81\n0 0\n1\n" + quad);
   EXPECT_NE(tiny.find("bad.gdf:5: mesh size = 1e-300 m"), std::string::npos) << tiny;
   const std::string node = message_of(output("bad.dat"), "2 0\n1 0 0 -1\n2 1e150 0 -1\n3 1 1 -1\n4 0 1 -1\n0 0 0 0\n1 2 3 4\n0 0 0 0\n");
