@@ -1,7 +1,10 @@
 #include "seakeep/common/spectra.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -60,7 +63,7 @@ TEST(Spectra, FlatRaoGivesTheWaveSpectrum) {
 }
 
 // The spectrum sampled once (spectral_responses samples it once per frequency range) gives
-// the statistics of sampling it per call, for any response, speed and heading, in finite
+// the moments of an independent quadrature, for any response, speed and heading, in finite
 // depth too; a range other than the RAO's is an error.
 TEST(Spectra, SampledSpectrumGivesTheSameStatistics) {
   const SeaState sea{SpectrumKind::jonswap, 2.5, 8.0, 2.0, 0.0};
@@ -72,13 +75,39 @@ TEST(Spectra, SampledSpectrumGivesTheSameStatistics) {
     h2.push_back(std::exp(-std::pow(omega.back() - 0.9, 2)) + 0.1);
   }
   const SampledSpectrum sampled = sample_spectrum(sea, omega.front(), omega.back(), env);
+  // An independent quadrature: the trapezoidal rule on 200000 intervals of the point-wise
+  // spectral_density and the interpolated |H|^2 (the Simpson sub-grid's 4000 intervals agree
+  // to ~1e-7 across the RAO grid's kinks).
+  const int n = 200000;
+  const double h = (omega.back() - omega.front()) / n;
+  std::vector<double> fine(n + 1), k_fine(n + 1), hs2(n + 1);
+  for (int i = 0; i <= n; ++i) {
+    fine[i] = omega.front() + i * h;
+    k_fine[i] = wave_number(fine[i], env);
+    const auto it = std::upper_bound(omega.begin(), omega.end(), fine[i]);
+    const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - omega.begin(), 1), omega.size() - 1);
+    const double t = (fine[i] - omega[k - 1]) / (omega[k] - omega[k - 1]);
+    hs2[i] = (1 - t) * h2[k - 1] + t * h2[k];
+  }
+  const std::vector<double> s_fine = spectral_density(sea, fine);
+  auto moments = [&](double U, double beta) {
+    std::array<double, 3> m{0.0, 0.0, 0.0};
+    for (int i = 0; i <= n; ++i) {
+      const double f = hs2[i] * s_fine[i] * ((i == 0 || i == n) ? 0.5 * h : h);
+      const double we = fine[i] - k_fine[i] * U * std::cos(beta);
+      m[0] += f, m[1] += f * we * we, m[2] += f * we * we * we * we;
+    }
+    return m;
+  };
   for (double U : {0.0, 4.0})
     for (double beta : {pi, 0.6 * pi, 0.0}) {
       const ResponseStatistics a = response_statistics(omega, h2, sea, U, beta, env);
       const ResponseStatistics b = response_statistics(omega, h2, sampled, U, beta);
-      EXPECT_NEAR(b.m0, a.m0, 1e-13 * a.m0);
-      EXPECT_NEAR(b.m2, a.m2, 1e-13 * a.m2);
-      EXPECT_NEAR(b.m4, a.m4, 1e-13 * a.m4);
+      const std::array<double, 3> m = moments(U, beta);
+      EXPECT_NEAR(b.m0, m[0], 1e-6 * m[0]);
+      EXPECT_NEAR(b.m2, m[1], 1e-6 * m[1]);
+      EXPECT_NEAR(b.m4, m[2], 1e-6 * m[2]);
+      EXPECT_NEAR(b.m0, a.m0, 1e-13 * a.m0);  // the per-call form samples the same way
       EXPECT_NEAR(b.covered_fraction, a.covered_fraction, 1e-13);
       EXPECT_GT(a.m0, 0.0);
     }
