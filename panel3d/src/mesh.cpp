@@ -321,7 +321,15 @@ Mesh mesh_hull(const offsets::Hull& hull, const MeshOptions& options) {
   } else {
     // Stations interpolated between the hull's own can differ fore and aft by ~1e-4 L (seen on
     // the built-in Wigley hull): accept 1e-3 L, a change of geometry far below the panel size.
+    const bool had_lid = !mesh.lid.empty();
     use_fore_aft_symmetry(mesh, 1e-3 * length);
+    // The lid above is laid out from the middle station, so it halves with the body; should it
+    // ever not, the automatic lid (which respects the planes) stands in rather than none.
+    if (had_lid && mesh.lid.empty()) {
+      double area = 0.0;
+      for (const Panel& p : mesh.panels) area += p.area;
+      add_lid(mesh, std::sqrt(area / static_cast<double>(mesh.panels.size())));
+    }
   }
   return mesh;
 }
@@ -416,7 +424,7 @@ void halve_lid(std::vector<Panel>& lid, int axis, double tolerance, std::vector<
   if (lid.empty() || keep_positive_side(lid, axis, tolerance)) return;
   if (warnings)
     warnings->push_back(std::string("the mesh's lid has cells across ") + (axis == 0 ? "x" : "y") +
-                        " = 0, where the body is symmetric: it is replaced by the automatic lid");
+                        " = 0, where the body is symmetric: it is dropped (with lid = true the automatic lid replaces it)");
   lid.clear();
 }
 

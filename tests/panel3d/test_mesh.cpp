@@ -213,7 +213,7 @@ TEST(Mesh, AMeshFileLidAcrossTheSymmetryPlanesIsReplaced) {
   EXPECT_GT(lid_area, 0.8 * 30.0);
   EXPECT_LE(lid_area, 30.0 + 1e-9);
   bool warned = false;
-  for (const std::string& w : pc.warnings) warned = warned || w.find("replaced by the automatic lid") != std::string::npos;
+  for (const std::string& w : pc.warnings) warned = warned || w.find("the automatic lid replaces it") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 

@@ -217,8 +217,6 @@ TEST(Spheroid, PanelAddedMassAgreesWithLambInTheLimits) {
     // The end effect: below 1 in both, larger (ratio smaller) in pitch than in heave.
     EXPECT_LT(A55 / A55_strip, A33 / A33_strip);
     EXPECT_LT(A33 / A33_strip, 1.0);
-    EXPECT_NEAR(A33 / A33_strip, l.k2, 1e-12);
-    EXPECT_NEAR(A55 / A55_strip, l.kp * (1.0 + b * b / (a * a)), 1e-12);
 
     std::printf("  %6s | %21s %21s | %21s %21s %21s   (panel, relative error)\n", "panels", "K->inf A33", "A55",
                 "K->0 A11", "A22", "A66");

@@ -82,8 +82,9 @@ TEST(SectionCli, LewisMethodAgreesWithFrankOnASemicircle) {
 }
 
 // --shape quadratic: the rectangle B/T = 2's roll damping at 32 segments within 0.1 % of
-// 256 constant segments (the constant shape at 32 is ~1 % high: docs/frank.md), and the
-// method line says which shape ran.
+// 256 constant segments (themselves ~0.02 % high; the quadratic shape's own error at 32 is
+// 0.02-0.03 %, the constant shape's ~1 %: docs/frank.md), and the method line says which
+// shape ran.
 TEST(SectionCli, QuadraticShapeOnTheRectangle) {
   const std::string rect = kExamples + "rectangle_b2_t1.csv --omega-rad-s 2.8,3.9 --no-plots";
   const auto q = dir() / "quadratic", c = dir() / "constant", fine = dir() / "constant256";

@@ -160,7 +160,8 @@ struct SectionHydrodynamics {
 /// displacement, i omega times this one). psi_k is the potential for unit
 /// velocity amplitude of mode k: phi_k = i omega xi_k psi_k, d psi_k / dn = n_k on the body.
 /// Values at the segment midpoints of the result's Segments (PotentialShape::quadratic: the
-/// means over the segments, so that sum psi n_j L gives the forces) (right half; on the mirrored
+/// means over the segments, so that sum psi n_j L gives the sway and heave forces; roll's
+/// n_4 varies along a segment, so its sum is off by ~0.1-0.3 % at 32 segments) (right half; on the mirrored
 /// half psi(-y) = -psi(y) for sway and roll, +psi(y) for heave).
 struct SectionPotentials {
   double omega = 0.0;
@@ -221,12 +222,14 @@ enum class PotentialShape {
   /// with a large constant for roll of a box: b44 changes 0.7-0.85 % from 32 to 64 segments.
   constant,
   /// Quadratic on each segment through the midpoint values of it and its neighbours on the
-  /// same smooth piece (the mirror image at the keel), every segment integral exact for it,
+  /// same smooth piece (the mirror image at the keel), every radiation integral exact for it,
   /// roll's n_4 linear along a segment. Opt-in: on straight-sided sections (box, V) every
   /// coefficient changes < 0.06 % from 32 to 64 segments (b44 of the box 0.02 %, error
   /// ~1/N^2.6); on curved sections it gains nothing (the flat segments' geometry error
   /// dominates) and is 0.1-0.2 % further from Ursell/the multipoles at omega^2 R/g = 3 with 32
-  /// segments (docs/frank.md). The potentials handed out are then segment means.
+  /// segments (docs/frank.md). The diffraction body condition stays at the midpoints, so the
+  /// direct exciting force keeps a 1/N^2 error (0.3 % at 32 segments) while the Haskind
+  /// force converges fast. The potentials handed out are then segment means.
   quadratic,
 };
 
