@@ -900,6 +900,9 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
         B.middleCols(2, r) = Ahb.real(), B.middleCols(2 + r, r) = Ahb.imag();
         const double pivots = real_cholesky_solve(Rp, B, X, work.cholesky);
         cond = pivots;  // ~ condition number of A (pivot ratio of Re(A^H A) = L L^T)
+        // Not positive definite (extreme frequencies: omega^2 B/2g ~ 1e4, or ~1e-320): X is
+        // not filled; cond = inf throws the NumericalError below.
+        if (std::isfinite(pivots)) {
         Eigen::MatrixXcd Y(N, r);
         Y.real() = X.middleCols(2, r), Y.imag() = X.middleCols(2 + r, r);
         const Eigen::MatrixXd Z = X.leftCols(2);
@@ -913,6 +916,7 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
         UY.row(1) = d.transpose().cast<cdouble>() * Y;
         const Eigen::MatrixXcd solution = Y - Z.cast<cdouble>() * S.inverse() * UY;
         if (cond < 1e7) phi = solution;
+        }
       }
       worst = std::max(worst, cond);
       if (!(cond < (M == 0 ? 1e15 : 1e7)))

@@ -463,6 +463,26 @@ TEST(Frank, SignConventionsAndReciprocity) {
 }
 
 // Degenerate and unusual sections give defined results, never NaN.
+// Frequencies far outside what 32 segments resolve (omega^2 B/2g ~ 1e4, where the wavelength
+// is 1/100 of a segment) or next to zero (1e-300 rad/s): the least-squares system is no longer
+// positive definite, a NumericalError (exit 4) naming the frequency. It had crashed
+// (the solution was read before the failed factorisation was noticed; found by a fuzz).
+TEST(Frank, ExtremeFrequenciesAreNumericalErrors) {
+  const Environment env = water();
+  for (const FrankOptions& o : {segments(32), [] { FrankOptions q = segments(32); q.shape = PotentialShape::quadratic; return q; }()}) {
+    const FrankSolver solver(rectangle(), o);
+    for (double omega : {300.0, 1e5, 1e-300}) {
+      try {
+        solver.solve(omega, env);
+        ADD_FAILURE() << "no error at omega = " << omega;
+      } catch (const NumericalError& e) {
+        EXPECT_NE(std::string(e.what()).find("singular close-fit system at omega"), std::string::npos) << e.what();
+      }
+    }
+    EXPECT_TRUE(solver.solve(200.0, env).added_mass.allFinite());  // the highest that still solves
+  }
+}
+
 TEST(Frank, DegenerateSubmergedAndSmallSections) {
   const Environment env = water();
   // Zero-width station of a Wigley hull: zeros and a note.
