@@ -125,11 +125,6 @@ void RollDampingHull::validate() const {
   }
 }
 
-double critical_roll_damping(double restoring, double inertia_with_added) {
-  if (!(restoring > 0.0) || !(inertia_with_added > 0.0)) return 0.0;
-  return 2.0 * std::sqrt(restoring * inertia_with_added);
-}
-
 RollDampingComponents ikeda_roll_damping(const RollDampingHull& hull, double omega, double speed,
                                          double roll_amplitude, std::vector<std::string>* notes) {
   hull.validate();

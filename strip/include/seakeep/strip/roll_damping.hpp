@@ -72,7 +72,4 @@ struct RollDampingComponents {
 RollDampingComponents ikeda_roll_damping(const RollDampingHull& hull, double omega, double speed,
                                          double roll_amplitude, std::vector<std::string>* notes = nullptr);
 
-/// Critical roll damping 2 sqrt(C44 (I44 + A44)), N m s/rad.
-double critical_roll_damping(double restoring, double inertia_with_added);
-
 }  // namespace seakeep::strip
