@@ -203,8 +203,8 @@ void read_mass(const std::optional<CaseTable>& t, Case& c) {
   // the displacement, is an input error, not a body (kg = 1e308 overflowed to NaN RAOs).
   if (t) {
     // A mesh hull's size is known only from its lpp when given (its draft alone would be a
-    // poor measure: a 1000 m platform of 1 m draft); its mass is checked by the panel case,
-    // which has the mesh's hydrostatics.
+    // poor measure: a 1000 m platform of 1 m draft); its mass is checked by the panel case
+    // (require_mass_near), which has the mesh's hydrostatics.
     const double size = c.hull_kind == "mesh" ? c.hull.lpp : std::max({c.hull.lpp, bwl, c.hull.draft});
     const double limit = size > 0.0 ? 100.0 * size : 1e4;
     auto bounded = [&](const char* key, double v) {
@@ -217,9 +217,7 @@ void read_mass(const std::optional<CaseTable>& t, Case& c) {
     bounded("kxx", c.mass.radii_of_gyration.x());
     bounded("kyy", c.mass.radii_of_gyration.y());
     bounded("kzz", c.mass.radii_of_gyration.z());
-    if (h && t->has("mass") && (c.mass.mass > 1e3 * h->displacement || c.mass.mass < 1e-3 * h->displacement))
-      t->fail("mass", "is " + format_number(c.mass.mass / h->displacement) + " times the displacement (" +
-                          format_number(h->displacement) + " kg)");
+    if (h) c.require_mass_near(h->displacement);
   }
   c.mass.cog = Vector3d(lcg, 0.0, ship_z_from_baseline(kg, c.hull.draft));
   if (t) t->reject_unknown_keys(kMassKeys);
@@ -387,6 +385,15 @@ void Case::require_depth_below(double deepest) const {
   throw InputError(table.get_optional_table("environment")->where("depth"), "environment.depth", format_number(env.depth),
                    "the sea floor must be below the hull, whose deepest point is " + format_number(deepest) +
                        " m below the waterline");
+}
+
+void Case::require_mass_near(double displacement) const {
+  const auto mass_table = table.get_optional_table("mass");
+  if (!mass_table || !mass_table->has("mass")) return;
+  if (mass.mass > 1e3 * displacement || mass.mass < 1e-3 * displacement)
+    mass_table->fail("mass", "is " + format_number(mass.mass / displacement) + " times the " +
+                                 (hull_kind == "mesh" ? "mesh's " : "") + "displacement (" + format_number(displacement) +
+                                 " kg)");
 }
 
 void Case::require_kg() const {

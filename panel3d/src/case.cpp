@@ -88,12 +88,7 @@ PanelCase read_panel_case(const offsets::Case& c) {
       else if (!in.mesh.symmetric_x) use_fore_aft_symmetry(in.mesh, tolerance, &pc.warnings);
     }
     const MeshHydrostatics h = mesh_hydrostatics(in.mesh);
-    // The check the offsets reader makes when it has hydrostatics (offsets/src/case.cpp).
-    const double displacement = c.env.rho * h.volume;
-    if (auto mass_table = c.table.get_optional_table("mass"); mass_table && mass_table->has("mass") &&
-                                                             (pc.mass.mass > 1e3 * displacement || pc.mass.mass < 1e-3 * displacement))
-      mass_table->fail("mass", "is " + format_number(pc.mass.mass / displacement) + " times the mesh's displacement (" +
-                                   format_number(displacement) + " kg)");
+    c.require_mass_near(c.env.rho * h.volume);  // as the offsets reader does with its hydrostatics
     const SourceLocation where = c.table.get_optional_table("hull")->where("draft");
     if (c.mesh_draft && std::abs(*c.mesh_draft - h.draft) > 1e-3 * std::max(h.draft, 1e-9))
       throw InputError(where, "hull.draft", format_number(*c.mesh_draft),

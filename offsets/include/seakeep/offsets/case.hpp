@@ -60,6 +60,9 @@ struct Case {
   /// Throws InputError at environment.depth when a finite depth is not below `deepest`, the
   /// depth of the hull's lowest point under the waterline (m).
   void require_depth_below(double deepest) const;
+  /// Throws InputError at mass.mass when a mass given in the case lies outside 1e-3..1e3
+  /// times `displacement` (kg), the hull's: a value no floating body of it has.
+  void require_mass_near(double displacement) const;
 };
 
 /// Reads and validates a case file. All relative paths resolve against its directory.
