@@ -325,11 +325,7 @@ Mesh mesh_hull(const offsets::Hull& hull, const MeshOptions& options) {
     use_fore_aft_symmetry(mesh, 1e-3 * length);
     // The lid above is laid out from the middle station, so it halves with the body; should it
     // ever not, the automatic lid (which respects the planes) stands in rather than none.
-    if (had_lid && mesh.lid.empty()) {
-      double area = 0.0;
-      for (const Panel& p : mesh.panels) area += p.area;
-      add_lid(mesh, std::sqrt(area / static_cast<double>(mesh.panels.size())));
-    }
+    if (had_lid && mesh.lid.empty()) add_lid(mesh, 2.0 * h);  // cells twice the panel size, as above
   }
   return mesh;
 }
@@ -412,10 +408,6 @@ bool keep_positive_side(std::vector<Panel>& list, int axis, double tolerance) {
   list = kept;
   return true;
 }
-
-}  // namespace
-
-namespace {
 
 // The lid halves with the body when its cells split cleanly at the plane; a lid with cells
 // across it (a mesh file's own lid, laid out without the plane in mind) is dropped, with a
