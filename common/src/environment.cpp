@@ -4,21 +4,29 @@
 
 namespace seakeep {
 
+namespace {
+
+std::string range_error(double value, double lo, double hi, const char* unit) {
+  if (value >= lo && value <= hi) return {};
+  return "must lie within " + format_number(lo) + " and " + format_number(hi) + " " + unit;
+}
+
+}  // namespace
+
+std::string Environment::rho_range_error(double rho) { return range_error(rho, rho_min, rho_max, "kg/m^3"); }
+
+std::string Environment::g_range_error(double g) { return range_error(g, g_min, g_max, "m/s^2"); }
+
 void Environment::validate(const SourceLocation& where) const {
-  auto check = [&](double value, const char* key, const char* unit) {
+  auto check = [&](double value, const char* key, const char* unit, std::string (*out_of_range)(double)) {
     if (!std::isfinite(value) || value <= 0.0)
       throw InputError(where, key, format_number(value),
                        std::string("must be a positive finite number (") + unit + ")");
+    if (const std::string why = out_of_range(value); !why.empty())
+      throw InputError(where, key, format_number(value), why);
   };
-  check(rho, "rho", "kg/m^3");
-  check(g, "g", "m/s^2");
-  auto range = [&](double value, const char* key, double lo, double hi, const char* unit) {
-    if (value < lo || value > hi)
-      throw InputError(where, key, format_number(value),
-                       "must lie within " + format_number(lo) + " and " + format_number(hi) + " " + unit);
-  };
-  range(rho, "rho", rho_min, rho_max, "kg/m^3");
-  range(g, "g", g_min, g_max, "m/s^2");
+  check(rho, "rho", "kg/m^3", &rho_range_error);
+  check(g, "g", "m/s^2", &g_range_error);
   if (std::isnan(depth) || depth <= 0.0)
     throw InputError(where, "depth", format_number(depth),
                      "must be a positive number of metres or \"inf\" for deep water");

@@ -154,14 +154,14 @@ void read_environment(const std::optional<CaseTable>& t, Case& c) {
     return;
   }
   t->reject_keys_outside(kEnvironmentKeys);
-  auto in_range = [&](const char* key, double lo, double hi, const char* unit) -> std::optional<double> {
+  // Positive here, in range by Environment's own statement of the range.
+  auto in_range = [&](const char* key, const char* unit, std::string (*out_of_range)(double)) -> std::optional<double> {
     const auto v = optional_positive(*t, key, unit);
-    if (v && (*v < lo || *v > hi))
-      t->fail(key, "must lie within " + format_number(lo) + " and " + format_number(hi) + " " + unit);
+    if (const std::string why = v ? out_of_range(*v) : std::string(); !why.empty()) t->fail(key, why);
     return v;
   };
-  if (auto rho = in_range("rho", Environment::rho_min, Environment::rho_max, "kg/m^3")) c.env.rho = *rho;
-  if (auto g = in_range("g", Environment::g_min, Environment::g_max, "m/s^2")) c.env.g = *g;
+  if (auto rho = in_range("rho", "kg/m^3", &Environment::rho_range_error)) c.env.rho = *rho;
+  if (auto g = in_range("g", "m/s^2", &Environment::g_range_error)) c.env.g = *g;
   if (t->has("depth")) {
     c.env.depth = t->get_double_or_inf("depth");
     if (!(c.env.depth > 0.0)) t->fail("depth", "must be a positive depth in m or \"inf\"");

@@ -53,6 +53,21 @@ TEST(Environment, ValidateNamesTheField) {
   EXPECT_THROW(env.validate(), InputError);
   env.depth = std::nan("");
   EXPECT_THROW(env.validate(), InputError);
+  // The ranges and their message, stated once for validate() and the case reader.
+  env = {};
+  env.rho = 1e-300;
+  try {
+    env.validate({"command line", 0});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "rho");
+    EXPECT_EQ(e.message(), "must lie within 0.001 and 1e+05 kg/m^3");
+  }
+  EXPECT_EQ(Environment::rho_range_error(1e-300), "must lie within 0.001 and 1e+05 kg/m^3");
+  EXPECT_EQ(Environment::g_range_error(1e308), "must lie within 0.001 and 1000 m/s^2");
+  EXPECT_EQ(Environment::rho_range_error(Environment::rho_max), "");
+  EXPECT_EQ(Environment::g_range_error(Environment::g_min), "");
+  EXPECT_NE(Environment::g_range_error(std::nan("")), "");
   EXPECT_NE(Environment{}.describe().find("depth=inf"), std::string::npos);
 }
 

@@ -18,6 +18,12 @@ struct Environment {
   static constexpr double rho_min = 1e-3, rho_max = 1e5;  ///< kg/m^3
   static constexpr double g_min = 1e-3, g_max = 1e3;      ///< m/s^2
 
+  /// Why a density or gravity is refused, "" when it lies within [rho_min, rho_max]
+  /// ([g_min, g_max]): "must lie within 0.001 and 1e+05 kg/m^3". The one statement of the
+  /// ranges and their message, for validate() and for the case reader (which adds file and line).
+  static std::string rho_range_error(double rho);
+  static std::string g_range_error(double g);
+
   bool deep_water() const { return std::isinf(depth); }
   /// Throws InputError naming the field when rho or g is outside its range or depth is not
   /// a positive number.
