@@ -87,6 +87,22 @@ std::vector<SpectralResponse> spectral_responses(const MethodResults& res, const
     if (std::find(speeds.begin(), speeds.end(), m.speed) == speeds.end()) speeds.push_back(m.speed);
     if (std::find(headings.begin(), headings.end(), m.heading) == headings.end()) headings.push_back(m.heading);
   }
+  // The wave spectrum evaluated once per frequency grid (the tables of every speed and
+  // heading usually share the case's frequencies), not once per speed, response and
+  // direction: sampled on the Simpson sub-grid of the grid's range for the statistics, and
+  // at the grid's own frequencies for the response spectra.
+  struct Wave {
+    std::vector<double> omega;
+    SampledSpectrum sampled;
+    std::vector<double> density;  // S(omega) at `omega`
+  };
+  std::deque<Wave> waves;  // references stay valid
+  auto wave_for = [&](const std::vector<double>& omega) -> const Wave& {
+    for (const Wave& w : waves)
+      if (w.omega == omega) return w;
+    waves.push_back({omega, sample_spectrum(sea, omega.front(), omega.back(), res.env), spectral_density(sea, omega)});
+    return waves.back();
+  };
   for (double U : speeds) {
     // |H|^2 of each quantity on each computed heading, on the ascending frequencies.
     struct Table {
@@ -108,19 +124,9 @@ std::vector<SpectralResponse> spectral_responses(const MethodResults& res, const
       if (t.omega.size() >= 2) tables.push_back(t);
     }
     if (tables.empty()) continue;
-    // The wave spectrum sampled once per frequency range (tables of one speed usually share
-    // the case's frequencies), not once per response and direction.
-    std::deque<std::pair<std::pair<double, double>, SampledSpectrum>> sampled;  // references stay valid
-    auto sampled_for = [&](const Table& t) -> const SampledSpectrum& {
-      const std::pair<double, double> range{t.omega.front(), t.omega.back()};
-      for (const auto& [r, s] : sampled)
-        if (r == range) return s;
-      sampled.emplace_back(range, sample_spectrum(sea, range.first, range.second, res.env));
-      return sampled.back().second;
-    };
     for (const Table& mean : tables) {
       const std::vector<std::pair<double, double>> dirs = spreading_directions(sea, mean.heading);
-      const std::vector<double> wave = spectral_density(sea, mean.omega);
+      const std::vector<double>& wave = wave_for(mean.omega).density;
       for (const Quantity& q : quantities) {
         ResponseStatistics total;
         SpectralResponse response{U, mean.heading, q.name, q.unit, {}, mean.omega,
@@ -150,14 +156,14 @@ std::vector<SpectralResponse> spectral_responses(const MethodResults& res, const
           // ~1e-18 of round-off) adds nothing but its direction's share of the sea's m0.
           const bool zero = *std::max_element(h2.begin(), h2.end()) < 1e-20;
           if (zero) std::fill(h2.begin(), h2.end(), 0.0);
-          const ResponseStatistics st = response_statistics(lo->omega, h2, sampled_for(*lo), U, theta);
+          const ResponseStatistics st = response_statistics(lo->omega, h2, wave_for(lo->omega).sampled, U, theta);
           total.covered_fraction += weight * st.covered_fraction;
           for (std::size_t i = 0; i < h2.size() && i < response.density.size(); ++i)
             response.density[i] += weight * h2[i] * wave[i];
           if (dirs.size() == 1) {
             for (std::size_t i = 0; i < lo->omega.size(); ++i)
               response.omega_e.push_back(encounter_frequency(lo->omega[i], wave_number(lo->omega[i], res.env), U, theta));
-            response.density_encounter = response_spectrum(lo->omega, h2, sea, U, theta, res.env);
+            response.density_encounter = response_spectrum(lo->omega, h2, wave_for(lo->omega).density, U, theta, res.env);
           }
           if (zero) continue;
           total.m0 += weight * st.m0;

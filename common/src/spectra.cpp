@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/special_functions/gamma.hpp>
@@ -161,17 +163,25 @@ ResponseStatistics response_statistics(const std::vector<double>& omega, const s
 
 std::vector<double> response_spectrum(const std::vector<double>& omega, const std::vector<double>& h2,
                                       const SeaState& sea, double speed, double heading, const Environment& env) {
+  return response_spectrum(omega, h2, spectral_density(sea, omega), speed, heading, env);
+}
+
+std::vector<double> response_spectrum(const std::vector<double>& omega, const std::vector<double>& h2,
+                                      const std::vector<double>& wave, double speed, double heading,
+                                      const Environment& env) {
   check_grid(omega, h2);
-  const double scale = normalisation(sea);
+  if (wave.size() != omega.size())
+    throw InputError("response spectrum: need one wave spectral density per frequency, got " +
+                     std::to_string(wave.size()) + " for " + std::to_string(omega.size()));
   std::vector<double> out;
+  out.reserve(omega.size());
   for (std::size_t i = 0; i < omega.size(); ++i) {
     const double w = omega[i];
     // d(we)/dw = 1 - U cos(beta) dk/dw, with dk/dw = 1 / group velocity
     const double dw = 1e-6 * w;
     const double dkdw = (wave_number(w + dw, env) - wave_number(w - dw, env)) / (2.0 * dw);
     const double jacobian = std::abs(1.0 - speed * std::cos(heading) * dkdw);
-    const double s = scale * bretschneider(sea.hs, sea.tp, w) * peak_factor(sea, w);
-    out.push_back(jacobian > 0.0 ? h2[i] * s / jacobian : std::numeric_limits<double>::infinity());
+    out.push_back(jacobian > 0.0 ? h2[i] * wave[i] / jacobian : std::numeric_limits<double>::infinity());
   }
   return out;
 }

@@ -137,6 +137,36 @@ TEST(Spectra, ResponseSpectrumConservesEnergyOnEncounterFrequency) {
   EXPECT_NEAR(area / r.m0, 1.0, 1e-4);
 }
 
+// The response spectrum from a wave spectrum evaluated once (spectral_responses does so per
+// frequency grid) against the closed form in deep water, dk/dw = 2 w / g; the same numbers
+// as the per-call form; one density per frequency or an error.
+TEST(Spectra, ResponseSpectrumFromAnEvaluatedWaveSpectrum) {
+  const SeaState sea{SpectrumKind::jonswap, 2.5, 8.0, 3.3, 0.0};
+  const Environment env;
+  std::vector<double> omega, h2;
+  for (int i = 0; i <= 40; ++i) {
+    omega.push_back(0.3 + 0.04 * i);
+    h2.push_back(std::exp(-std::pow(omega.back() - 0.9, 2)) + 0.1);
+  }
+  const std::vector<double> wave = spectral_density(sea, omega);
+  for (double U : {0.0, 4.0})
+    for (double beta : {pi, 0.6 * pi, 0.0}) {
+      const std::vector<double> a = response_spectrum(omega, h2, wave, U, beta, env);
+      const std::vector<double> b = response_spectrum(omega, h2, sea, U, beta, env);
+      ASSERT_EQ(a.size(), omega.size());
+      for (std::size_t i = 0; i < omega.size(); ++i) {
+        const double w = omega[i];
+        const double jacobian = std::abs(1.0 - U * std::cos(beta) * 2.0 * w / env.g);
+        const double exact = h2[i] * spectral_density(sea, w) / jacobian;
+        // dk/dw by central differences: ~1e-10 relative, amplified where the jacobian is small
+        EXPECT_NEAR(a[i], exact, 1e-9 * exact / jacobian) << U << " " << beta << " " << w;
+        EXPECT_EQ(a[i], b[i]);
+      }
+    }
+  const std::vector<double> shorter(wave.begin(), wave.end() - 1);
+  EXPECT_THROW(response_spectrum(omega, h2, shorter, 0.0, pi, env), InputError);
+}
+
 TEST(Spectra, SpreadingWeights) {
   const SeaState long_crested{SpectrumKind::jonswap, 1, 8, 3.3, 0.0};
   const auto one = spreading_directions(long_crested, pi);

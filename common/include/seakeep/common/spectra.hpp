@@ -79,5 +79,11 @@ ResponseStatistics response_statistics(const std::vector<double>& omega, const s
 /// the response squared): |H|^2 S(w) / |dwe/dw|; +inf where dwe/dw = 0.
 std::vector<double> response_spectrum(const std::vector<double>& omega, const std::vector<double>& transfer_squared,
                                       const SeaState& sea, double speed, double heading, const Environment& env);
+/// The same with the wave spectrum already evaluated at `omega` (`wave_density` =
+/// spectral_density(sea, omega), m^2 s/rad), for the many responses and speeds of one sea
+/// state: the JONSWAP normalisation (a numerical m0, ~1 ms) is not recomputed per call.
+std::vector<double> response_spectrum(const std::vector<double>& omega, const std::vector<double>& transfer_squared,
+                                      const std::vector<double>& wave_density, double speed, double heading,
+                                      const Environment& env);
 
 }  // namespace seakeep
