@@ -11,8 +11,11 @@
 #include "seakeep/panel3d/rankine.hpp"
 #include "seakeep/panel3d/solver.hpp"
 
+#include "free_surface_limits.hpp"
+
 using namespace seakeep;
 using namespace seakeep::panel3d;
+using namespace seakeep::panel3d::testing;
 
 namespace {
 
@@ -34,19 +37,6 @@ RankineIntegrals brute(const Panel& p, const Vector3d& x, int n = 400) {
       r.dipole += w * d.dot(p.normal) / std::pow(d.norm(), 3);
     }
   return r;
-}
-
-PanelOptions limit(FreeSurface f, bool lid = false) {
-  PanelOptions o;
-  o.free_surface = f;
-  o.lid = lid;
-  return o;
-}
-
-FrequencySolution solve_one(const Mesh& mesh, const PanelOptions& o, double omega = 1.0) {
-  PanelSummary summary;
-  Environment env{1000.0, 9.81, kDeepWater};
-  return solve_problems(mesh, env, {{omega, 0.0, {{omega, kPi}}}}, o, summary).front();
 }
 
 }  // namespace

@@ -46,13 +46,16 @@
 #include "seakeep/panel3d/solver.hpp"
 #include "seakeep/strip/section.hpp"
 
+#include "free_surface_limits.hpp"
+
 using namespace seakeep;
 using namespace seakeep::panel3d;
+using namespace seakeep::panel3d::testing;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kRho = 1000.0;
+constexpr double kRho = kLimitEnv.rho;  // the fluid solve_one uses
 
 struct Lamb {
   double e, alpha0, beta0, k1, k2, kp;
@@ -111,19 +114,6 @@ Mesh spheroid_mesh(double a, double b, int n_long, int n_girth) {
     }
   mesh.symmetric_y = mesh.symmetric_x = true;
   return mesh;
-}
-
-PanelOptions limit(FreeSurface f) {
-  PanelOptions o;
-  o.free_surface = f;
-  o.lid = false;
-  return o;
-}
-
-FrequencySolution solve_one(const Mesh& mesh, const PanelOptions& o, double omega = 1.0) {
-  PanelSummary summary;
-  Environment env{kRho, 9.81, kDeepWater};
-  return solve_problems(mesh, env, {{omega, 0.0, {{omega, kPi}}}}, o, summary).front();
 }
 
 // Strip theory's infinite-frequency heave integrals int a33_inf dx and int x^2 a33_inf dx
