@@ -46,7 +46,8 @@ double solve_dense(Eigen::MatrixXcd& A, Eigen::MatrixXcd& B, bool use_lapack) {
   if (use_lapack) {
     int info = 0;
     if (m == n) {
-      const double anorm = A.cwiseAbs().colwise().sum().maxCoeff();
+      // 1-norm for zgecon: |a| as sqrt(re^2 + im^2) (vectorises; std::abs is a hypot per entry).
+      const double anorm = A.cwiseAbs2().cwiseSqrt().colwise().sum().maxCoeff();
       std::vector<int> pivots(n);
       zgetrf_(&m, &n, A.data(), &m, pivots.data(), &info);
       if (info > 0) throw NumericalError("singular influence matrix (zgetrf info " + std::to_string(info) + ")");
