@@ -17,7 +17,9 @@
 //                        at its smallest term (< e^{-32} relative).
 // The Y-derivative always comes from the identity I_Y = I + 1/rho.
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <mutex>
 #include <numbers>
 #include <string>
@@ -42,6 +44,7 @@ constexpr int kN = 10;             // Chebyshev degree (+1) in each direction pe
 constexpr int kMinOctave = -40;    // table covers rho in [2^-40, 2^5)
 constexpr int kMaxOctave = 4;
 constexpr double kFarRho = 32.0;   // = 2^(kMaxOctave + 1)
+constexpr double kMinRho = 0x1p-40;  // = 2^kMinOctave
 
 // ---------------------------------------------------------------- slow, accurate evaluation
 // I(X, 0) = -(pi/2) (H0(X) + Y0(X)).
@@ -79,6 +82,8 @@ struct Octave {
   int nr = 2, nt = 2;
   bool regular = false;  // tabulates I + ln(rho + b) instead of I
   std::size_t offset = 0;
+  double inv_lo = 1.0;   // 2^-e
+  double du_drho = 1.0;  // 2 nr 2^-e (exact: powers of two)
 };
 
 struct Table {
@@ -109,6 +114,8 @@ Table build_table() {
       o.nr = 16, o.nt = 16;
     }
     o.offset = offset;
+    o.inv_lo = std::ldexp(1.0, -e);
+    o.du_drho = 2.0 * o.nr * o.inv_lo;
     offset += static_cast<std::size_t>(o.nr * o.nt * kN * kN);
   }
   table.coef.assign(offset, 0.0);
@@ -245,18 +252,17 @@ DeepPV deep_pv(double X, double Y, bool regular) {
     }
     return r;
   }
-  if (rho < std::ldexp(1.0, kMinOctave)) {
+  if (rho < kMinRho) {
     const double I = -std::log(rho + b) + kLn2MinusGamma;
     if (regular) return {kLn2MinusGamma, 0.0, I};
     return {I, -X * inv / (rho + b), I + inv};
   }
   const double t = b * inv;
-  int exponent = 0;
-  const double mant = std::frexp(rho, &exponent);  // rho = mant 2^exponent, mant in [0.5, 1)
-  const int e = exponent - 1;
+  // Octave e = floor(log2 rho) from the exponent bits (rho >= 2^-40 is normal).
+  const int e = static_cast<int>(std::bit_cast<std::uint64_t>(rho) >> 52) - 1023;
   const Table& tab = table();
   const Octave& o = tab.octaves[e - kMinOctave];
-  const double s = (2.0 * mant - 1.0) * o.nr;  // position in the octave, in patches
+  const double s = (rho * o.inv_lo - 1.0) * o.nr;  // position in the octave, in patches
   const int pr = std::min(static_cast<int>(s), o.nr - 1);
   const double st = t * o.nt;
   const int pt = std::min(static_cast<int>(st), o.nt - 1);
@@ -265,7 +271,7 @@ DeepPV deep_pv(double X, double Y, bool regular) {
   const PatchValue p =
       eval_patch(&tab.coef[o.offset + static_cast<std::size_t>((pr * o.nt + pt) * kN * kN)], u, v);
   // chain rule: u = (rho 2^{-e} - 1) nr * 2 - ..., du/drho = 2 nr 2^{-e}; dv/dt = 2 nt
-  const double f_rho = p.fu * 2.0 * o.nr * std::ldexp(1.0, -e);
+  const double f_rho = p.fu * o.du_drho;
   const double f_t = p.fv * 2.0 * o.nt;
   // drho/dX = X/rho, dt/dX = -t X / rho^2
   double I = p.f;
