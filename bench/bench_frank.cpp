@@ -77,17 +77,20 @@ int main(int argc, char** argv) {
     o.irregular_fix = fix;
     return o;
   };
-  auto quadratic = [](FrankOptions o) {
-    o.shape = PotentialShape::quadratic;
+  auto shape = [](FrankOptions o, PotentialShape sh) {
+    o.shape = sh;
     return o;
   };
+  auto quadratic = [&](FrankOptions o) { return shape(o, PotentialShape::quadratic); };
+  auto constant = [&](FrankOptions o) { return shape(o, PotentialShape::constant); };
   const Section circle = semicircle(5.0);
   const Section box = make_section({{0, -2.5}, {2.5, -2.5}, {2.5, 0}}, "rectangle");
   const std::vector<Case> cases = {
+      // Default shape (automatic): constant on the circle, quadratic on the box's straight sides.
       {"semicircle R = 5 m, 32 segments (the issue-3 benchmark)", circle, 10.0, opts(32, Formulation::potential, IrregularFrequencyFix::interior_waterline)},
-      {"rectangle 5 x 2.5 m, 32 segments", box, 5.0, opts(32, Formulation::potential, IrregularFrequencyFix::interior_waterline)},
+      {"rectangle 5 x 2.5 m, 32 segments (quadratic: straight)", box, 5.0, opts(32, Formulation::potential, IrregularFrequencyFix::interior_waterline)},
       {"semicircle, 32 segments, quadratic potential shape", circle, 10.0, quadratic(opts(32, Formulation::potential, IrregularFrequencyFix::interior_waterline))},
-      {"rectangle, 32 segments, quadratic potential shape", box, 5.0, quadratic(opts(32, Formulation::potential, IrregularFrequencyFix::interior_waterline))},
+      {"rectangle, 32 segments, constant potential shape", box, 5.0, constant(opts(32, Formulation::potential, IrregularFrequencyFix::interior_waterline))},
       {"semicircle, 32 segments, no irregular-frequency rows", circle, 10.0, opts(32, Formulation::potential, IrregularFrequencyFix::none)},
       {"semicircle, 32 segments, source formulation", circle, 10.0, opts(32, Formulation::source, IrregularFrequencyFix::interior_waterline)},
       {"semicircle, 64 segments", circle, 10.0, opts(64, Formulation::potential, IrregularFrequencyFix::interior_waterline)},

@@ -1,5 +1,5 @@
 // seakeep section SECTION.csv (--omega-rad-s W1,W2,... | --nondim-range MIN MAX N)
-//                 [--method frank|lewis] [--segments N] [--shape constant|quadratic] [--rho R] [--g G]
+//                 [--method frank|lewis] [--segments N] [--shape automatic|constant|quadratic] [--rho R] [--g G]
 //                 --out DIR [--no-plots]
 // seakeep section CASE.toml --station X_M --out DIR [same options; frequencies default to the case's]
 // Sectional added mass and damping of one symmetric section in deep water (Frank close-fit or
@@ -26,9 +26,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: seakeep section SECTION.csv (--omega-rad-s W1,W2,... | --nondim-range MIN MAX N) "
-    "[--method frank|lewis] [--segments N] [--shape constant|quadratic] [--rho R] [--g G] --out DIR [--no-plots]\n"
+    "[--method frank|lewis] [--segments N] [--shape automatic|constant|quadratic] [--rho R] [--g G] --out DIR [--no-plots]\n"
     "       seakeep section CASE.toml --station X_M --out DIR [--omega-rad-s ... | --nondim-range ...] "
-    "[--method frank|lewis] [--segments N] [--shape constant|quadratic]";
+    "[--method frank|lewis] [--segments N] [--shape automatic|constant|quadratic]";
 
 std::vector<double> omega_list(const std::string& text) {
   std::vector<double> omegas;
@@ -73,9 +73,9 @@ int run_section(const Arguments& arguments) {
   const std::string method = args.value("--method").value_or("frank");
   if (method != "frank" && method != "lewis")
     throw UsageError("seakeep section: --method must be frank or lewis, not '" + method + "'");
-  const std::string shape = args.value("--shape").value_or("constant");
-  if (shape != "constant" && shape != "quadratic")
-    throw UsageError("seakeep section: --shape must be constant or quadratic, not '" + shape + "'");
+  const std::string shape = args.value("--shape").value_or("automatic");
+  if (shape != "automatic" && shape != "constant" && shape != "quadratic")
+    throw UsageError("seakeep section: --shape must be automatic, constant or quadratic, not '" + shape + "'");
   if (args.has("--shape") && method != "frank")
     throw UsageError("seakeep section: --shape is for --method frank (how the potential varies along a segment)");
   if (args.has("--omega-rad-s") && args.has("--nondim-range"))
@@ -135,9 +135,11 @@ int run_section(const Arguments& arguments) {
       if (n != std::floor(n)) throw InputError({"command line", 0}, "--segments", *args.value("--segments"), "must be a whole number");
       options.segments = static_cast<int>(n);
     }
-    // quadratic: second order on straight-sided sections (box, V), nothing gained on curved
-    // ones (strip/section.hpp, PotentialShape).
-    options.shape = shape == "quadratic" ? strip::PotentialShape::quadratic : strip::PotentialShape::constant;
+    // automatic (default): quadratic on the straight pieces, where it converges fastest,
+    // constant on the curved ones, where it gains nothing (strip/section.hpp, PotentialShape).
+    options.shape = shape == "quadratic"  ? strip::PotentialShape::quadratic
+                    : shape == "constant" ? strip::PotentialShape::constant
+                                          : strip::PotentialShape::automatic;
     options.validate();
     result = strip::FrankSolver(section, options).solve(omegas, env);
   } else {

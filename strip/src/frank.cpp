@@ -377,7 +377,7 @@ FrankSolver::FrankSolver(Section section, const FrankOptions& options)
     force_weights_[s].resize(3, N);
     for (int i = 0; i < N; ++i) force_weights_[s].col(i) = 2.0 * segments_.lengths[i] * n_mid.row(i).transpose();
   }
-  if (source || options_.shape != PotentialShape::quadratic) return;
+  if (source || options_.shape == PotentialShape::constant) return;
 
   // Quadratic potential on each segment through the midpoint values of it and its two
   // neighbours (Lagrange interpolation in girth, the derivatives taken at its midpoint), the
@@ -401,6 +401,26 @@ FrankSolver::FrankSolver(Section section, const FrankOptions& options)
     else
       for (int i = c; i < N; ++i) ++piece[i];
   }
+  // PotentialShape::automatic: quadratic only on the straight pieces (every node within
+  // 1e-9 of the piece's length from its chord), constant elsewhere, the constant shape
+  // throughout when no piece is straight.
+  const int pieces = N > 0 ? piece[N - 1] + 1 : 0;
+  std::vector<char> quadratic_piece(pieces, 1);
+  if (options_.shape == PotentialShape::automatic) {
+    for (int k = 0, i = 0; k < pieces; ++k) {
+      const int i0 = i;
+      while (i < N && piece[i] == k) ++i;
+      const Vector2d a = segments_.nodes[i0], chord = segments_.nodes[i] - a;
+      double off = 0.0;
+      for (int m = i0 + 1; m < i; ++m) {
+        const Vector2d d = segments_.nodes[m] - a;
+        off = std::max(off, std::abs(chord.x() * d.y() - chord.y() * d.x()) / chord.norm());
+      }
+      quadratic_piece[k] = off <= 1e-9 * chord.norm();
+    }
+    if (std::none_of(quadratic_piece.begin(), quadratic_piece.end(), [](char q) { return q; })) return;
+  }
+  quadratic_ = true;
   const bool submerged = section_.kind == SectionKind::submerged;
   struct Point {
     int index;
@@ -428,6 +448,7 @@ FrankSolver::FrankSolver(Section section, const FrankOptions& options)
     };
     stencils_[s].assign(N, Stencil{});
     for (int j = 0; j < N; ++j) {
+      if (!quadratic_piece[piece[j]]) continue;  // constant on this piece: a zero stencil
       Point l1, l2, r1, r2;
       const bool hl1 = point(j, j - 1, l1), hr1 = point(j, j + 1, r1);
       const bool hl2 = hl1 && point(j, j - 2, l2), hr2 = hr1 && point(j, j + 2, r2);
@@ -534,11 +555,11 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
   out.wave_number = nu;
   const double rho = env.rho;
   if (section_.kind == SectionKind::degenerate) {
-    if (potentials) *potentials = SectionPotentials{omega, {}, {}};
+    if (potentials) *potentials = SectionPotentials{omega, {}, {}, {}};
     return out;
   }
   const bool source = options_.formulation == Formulation::source;
-  const bool quadratic = !source && options_.shape == PotentialShape::quadratic;
+  const bool quadratic = quadratic_;
   const int N = segments_.size();
   const int M = lid_count_;
   const int P = N + M;                 // collocation points: body midpoints, then waterline
@@ -846,7 +867,10 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
 
   double worst = 1.0;
   // Returns the potentials at the body midpoints and M^+ for every right-hand side.
-  auto solve_problem = [&](int s, const Eigen::MatrixXcd& q, Eigen::MatrixXcd& phi, Eigen::VectorXcd& m_plus) {
+  // `total`: column `total_col` of q is the beam-sea diffraction problem, solved instead for
+  // the total potential phi_T = phi_I + phi_D (dphi_T/dn = 0), right-hand side `total`.
+  auto solve_problem = [&](int s, const Eigen::MatrixXcd& q, Eigen::MatrixXcd& phi, Eigen::VectorXcd& m_plus,
+                           int total_col = -1, const Eigen::VectorXcd& total = {}) {
     const double sign = s == 0 ? 1.0 : -1.0;
     const Eigen::VectorXd& f = field_factor[s];
     if (!source) {
@@ -870,6 +894,7 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
         for (int j = 0; j < N; ++j) imag += 2.0 * kPi * ((Jp12(j, 0) - Jm12(j, 0)) / kI).real() * roll_rate_(j);
         rhs.col(1) += (rankine_roll_rate_ + wave_roll_rate).cast<cdouble>() + kI * imag * f.cast<cdouble>();
       }
+      if (total_col >= 0) rhs.col(total_col) = total;
       double cond = 1.0;
       if (M == 0) {  // square: LU
         const Eigen::MatrixXcd A = Ar.cast<cdouble>() + kI * (f * d.transpose()).cast<cdouble>();
@@ -966,8 +991,29 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
   };
   Eigen::MatrixXcd phi_sym, phi_anti;
   Eigen::VectorXcd m_sym, m_anti;
-  solve_problem(0, options_.diffraction ? q_sym : Eigen::MatrixXcd(q_sym.leftCols(1)), phi_sym, m_sym);
-  solve_problem(1, options_.diffraction ? q_anti : Eigen::MatrixXcd(q_anti.leftCols(2)), phi_anti, m_anti);
+  // Quadratic shape: the diffraction problem for the total potential. Green's identity for
+  // phi_D in the fluid and for phi_I inside the body (G and phi_I both satisfy the free-surface
+  // condition, so the interior waterline adds nothing) give, with dphi_T/dn = 0,
+  //   pi phi_T(x) + int phi_T dG/dn ds = 2 pi phi_I(x)  at the body points,
+  //        int phi_T dG/dn ds = 2 pi phi_I(x)            at the interior-waterline points
+  // (the radiation equations' operator, derived in docs/frank.md). The right-hand side is then
+  // exact where the scattered form's int G dphi_I/dn ds takes dphi_I/dn at the midpoints, a
+  // 1/N^2 error the quadratic shape would keep. (M^+ of that column is not used.)
+  Eigen::VectorXcd total_sym, total_anti;
+  const bool total = quadratic && options_.diffraction;
+  if (total) {
+    total_sym.resize(P), total_anti.resize(P);
+    for (int p = 0; p < P; ++p) {
+      const double y = field_[p].real(), z = field_[p].imag();
+      const double ez = std::exp(nu * z);
+      total_sym(p) = 2.0 * kPi * kI * gw * ez * std::cos(nu * y);
+      total_anti(p) = 2.0 * kPi * gw * ez * std::sin(nu * y);
+    }
+  }
+  solve_problem(0, options_.diffraction ? q_sym : Eigen::MatrixXcd(q_sym.leftCols(1)), phi_sym, m_sym,
+                total ? 1 : -1, total_sym);
+  solve_problem(1, options_.diffraction ? q_anti : Eigen::MatrixXcd(q_anti.leftCols(2)), phi_anti, m_anti,
+                total ? 2 : -1, total_anti);
   out.condition = worst;
   if (!phi_sym.allFinite() || !phi_anti.allFinite())
     throw NumericalError(section_.name + ": non-finite potential at omega = " + format_number(omega) + " rad/s");
@@ -1016,7 +1062,18 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
     out.froude_krylov = iwr * fk;
   }
   Eigen::VectorXcd phi_d_sym = Eigen::VectorXcd::Zero(N), phi_d_anti = Eigen::VectorXcd::Zero(N);
-  if (options_.diffraction) {
+  if (total) {
+    // Total potential at the midpoints: its forces are the exciting force; the diffraction
+    // part is what the Froude-Krylov force (exact on the segments) leaves.
+    const Eigen::VectorXcd& phi_t_sym = phi_sym.col(1);
+    const Eigen::VectorXcd& phi_t_anti = phi_anti.col(2);
+    out.exciting(kHeave) = iwr * W_sym.row(kHeave).transpose().dot(phi_t_sym);
+    out.exciting(kSway) = iwr * W_anti.row(kSway).transpose().dot(phi_t_anti);
+    out.exciting(kRoll) = iwr * W_anti.row(kRoll).transpose().dot(phi_t_anti);
+    out.diffraction = out.exciting - out.froude_krylov;
+    phi_d_sym = phi_t_sym - phi_inc_sym;
+    phi_d_anti = phi_t_anti - phi_inc_anti;
+  } else if (options_.diffraction) {
     phi_d_sym = phi_sym.col(1);
     phi_d_anti = phi_anti.col(2);
     out.diffraction(kHeave) = iwr * W_sym.row(kHeave).transpose().dot(phi_d_sym) ;
@@ -1032,19 +1089,26 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
     throw NumericalError(section_.name + ": non-finite close-fit result at omega = " + format_number(omega) + " rad/s");
   if (potentials) {
     potentials->omega = omega;
-    if (quadratic) {  // segment means of the quadratic: phi_j + b_j L_j^2 / 12
-      Eigen::MatrixXcd slope, curve, mean_sym, mean_anti;
-      Eigen::MatrixXcd anti(N, 3), sym(N, 1);
-      anti << psi.col(kSway), psi.col(kRoll), phi_d_anti;
-      sym.col(0) = phi_d_sym;
+    potentials->radiation_slope = Eigen::MatrixX3cd::Zero(N, 3);
+    if (quadratic) {  // segment means of the quadratic: phi_j + b_j L_j^2 / 12, and its slope a_j
+      Eigen::MatrixXcd slope, curve;
+      Eigen::MatrixXcd anti(N, 3), sym(N, 2);
+      anti << psi.col(kSway), psi.col(kRoll), total ? phi_anti.col(2) : phi_d_anti;
+      sym << psi.col(kHeave), total ? phi_sym.col(1) : phi_d_sym;
       shape_terms(1, anti, slope, curve);
+      potentials->radiation_slope.col(kSway) = slope.col(0), potentials->radiation_slope.col(kRoll) = slope.col(1);
       for (int i = 0; i < N; ++i) anti.row(i) += curve.row(i) * (segments_.lengths[i] * segments_.lengths[i] / 12.0);
-      shape_terms(0, phi_sym.leftCols(1), slope, curve);
-      for (int i = 0; i < N; ++i) psi(i, kHeave) += curve(i, 0) * (segments_.lengths[i] * segments_.lengths[i] / 12.0);
       shape_terms(0, sym, slope, curve);
+      potentials->radiation_slope.col(kHeave) = slope.col(0);
       for (int i = 0; i < N; ++i) sym.row(i) += curve.row(i) * (segments_.lengths[i] * segments_.lengths[i] / 12.0);
-      psi.col(kSway) = anti.col(0), psi.col(kRoll) = anti.col(1);
-      phi_d_anti = anti.col(2), phi_d_sym = sym.col(0);
+      psi.col(kSway) = anti.col(0), psi.col(kRoll) = anti.col(1), psi.col(kHeave) = sym.col(0);
+      phi_d_anti = anti.col(2), phi_d_sym = sym.col(1);
+      if (total)  // phi_D = phi_T - phi_I, phi_I's segment means exact (the Froude-Krylov integrals)
+        for (int i = 0; i < N; ++i) {
+          const double L = segments_.lengths[i];
+          phi_d_sym(i) -= kI * gw * 0.5 * (Jm(i) + Jp(i)) / L;
+          phi_d_anti(i) -= gw * (Jp(i) - Jm(i)) / (2.0 * kI) / L;
+        }
     }
     potentials->radiation = psi;
     potentials->diffraction.resize(N, 2);
@@ -1108,11 +1172,20 @@ SectionResult FrankSolver::solve(const std::vector<double>& omegas, const Enviro
   const bool source = options_.formulation == Formulation::source;
   {
     std::ostringstream m;
-    m << "close-fit (Frank 1967), "
-      << (source ? "source strengths"
-                 : options_.shape == PotentialShape::quadratic ? "potential (Green's identity), quadratic on each segment"
-                                                                : "potential (Green's identity)")
-      << " on " << segments_.size() << " segments of the half contour ("
+    int quadratic_segments = 0;
+    if (quadratic_)
+      for (const Stencil& st : stencils_[0]) quadratic_segments += st.first[0] != 0.0 || st.first[1] != 0.0;
+    m << "close-fit (Frank 1967), ";
+    if (source)
+      m << "source strengths";
+    else if (options_.shape == PotentialShape::quadratic)
+      m << "potential (Green's identity), quadratic on each segment";
+    else if (quadratic_)
+      m << "potential (Green's identity), quadratic on the straight pieces (" << quadratic_segments
+        << " segments), constant on the rest";
+    else
+      m << "potential (Green's identity), constant on each segment";
+    m << " on " << segments_.size() << " segments of the half contour ("
       << (options_.spacing == Spacing::cosine ? "cosine" : "uniform") << " spacing, "
       << segments_.corners.size() << " corners kept)";
     sum.method = m.str();

@@ -317,25 +317,27 @@ TEST(Frank, HaskindEqualsDirectExcitingForce) {
   }
 }
 
-// Changes from 16 to 32 to 64 segments. The semicircle converges like 1/N^2: below 0.5 %
-// from 32 to 64 for every coefficient. The bilge corner of the rectangle and the apex of the
-// triangle slow it down (singular velocity at the corner): sway and heave still within
-// 0.5 %, roll about the waterline within 1.5 % for the rectangle (printed).
+// Changes from 16 to 32 to 64 segments, the default shape (PotentialShape::automatic): below
+// 0.5 % from 32 to 64 for every coefficient of the three sections. The semicircle (constant
+// potential) converges like 1/N^2; the rectangle and the triangle are straight-sided, so
+// their potential is quadratic on each segment and even roll about the waterline changes
+// < 0.05 % (with constant segments the rectangle's b44 changes 0.70-0.85 %:
+// QuadraticShapeConvergesFasterOnStraightSides). Converging: the error against 256 segments
+// falls from 32 to 64 (the changes themselves can stall at the 1e-4 level before the
+// asymptotic range: rectangle b33 at 1.5, 0.0105 % then 0.0107 %, while its error falls
+// 0.013 % -> 0.0028 %).
 TEST(Frank, ConvergesWithTheNumberOfSegments) {
   const Environment env = water();
   const char* names[] = {"a22", "b22", "a33", "b33", "a44", "b44"};
-  struct Case {
-    Section s;
-    double limit_sway_heave, limit_roll;
-  };
-  for (const Case& c : {Case{semicircle(), 0.005, 0.005}, Case{rectangle(), 0.005, 0.015}, Case{triangle(), 0.005, 0.005}}) {
-    std::printf("  %s: relative change 16 -> 32 / 32 -> 64 segments\n  omega^2T/g", c.s.name.c_str());
+  for (const Section& s : {semicircle(), rectangle(), triangle()}) {
+    std::printf("  %s: relative change 16 -> 32 / 32 -> 64 segments\n  omega^2T/g", s.name.c_str());
     for (const char* n : names) std::printf("  %-17s", n);
     std::printf("\n");
     for (double kt : {0.2, 0.8, 1.5}) {
-      double v[3][6];
-      for (int m = 0; m < 3; ++m) {
-        const SectionHydrodynamics h = FrankSolver(c.s, segments(16 << m)).solve(std::sqrt(kt * env.g), env);
+      double v[4][6];
+      for (int m = 0; m < 4; ++m) {
+        const int n = m < 3 ? 16 << m : 256;
+        const SectionHydrodynamics h = FrankSolver(s, segments(n)).solve(std::sqrt(kt * env.g), env);
         for (int k = 0; k < 3; ++k) v[m][2 * k] = h.added_mass(k, k), v[m][2 * k + 1] = h.damping(k, k);
       }
       std::printf("  %9.1f", kt);
@@ -347,9 +349,10 @@ TEST(Frank, ConvergesWithTheNumberOfSegments) {
           continue;
         }
         std::printf("  %6.3f%% %6.3f%%  ", 100 * d1, 100 * d2);
-        EXPECT_LT(d2, k >= 4 ? c.limit_roll : c.limit_sway_heave) << c.s.name << " " << names[k] << " at " << kt;
-        if (d1 > 1e-4) {
-          EXPECT_LT(d2, d1 * 0.8) << c.s.name << " " << names[k] << ": not converging";
+        EXPECT_LT(d2, 0.005) << s.name << " " << names[k] << " at " << kt;
+        const double e32 = rel(v[1][k], v[3][k]), e64 = rel(v[2][k], v[3][k]);
+        if (e32 > 1e-4) {
+          EXPECT_LT(e64, e32 * 0.8) << s.name << " " << names[k] << ": not converging";
         }
       }
       std::printf("\n");
@@ -357,7 +360,7 @@ TEST(Frank, ConvergesWithTheNumberOfSegments) {
   }
 }
 
-// PotentialShape::quadratic (opt-in): on straight-sided sections every coefficient, roll and
+// PotentialShape::quadratic: on straight-sided sections every coefficient, roll and
 // the sway-roll coupling included, changes by less than 0.5 % from 32 to 64 segments (the
 // issue's criterion, which the constant shape misses for the box's b44: 0.70-0.85 %), and its
 // roll coefficients change less than the constant shape's (printed side by side).
@@ -413,6 +416,54 @@ TEST(Frank, QuadraticShapeConvergesFasterOnStraightSides) {
   std::printf("  rectangle a44(inf), quadratic: 32 segments %.6g, 128 segments %.6g (%.4f %%)\n", inf32, inf128,
               100 * rel(inf32, inf128));
   EXPECT_LT(rel(inf32, inf128), 0.005);
+}
+
+// PotentialShape::automatic (the default) gives each smooth piece of the contour its shape:
+// the semicircle (one curved piece) is computed exactly as with the constant shape, the
+// rectangle (two straight pieces) exactly as with the quadratic one, and a hard-chine
+// section (flat bottom, corner, curved side) mixes them, and still converges (32 -> 64
+// < 0.5 %) with Haskind and energy within 0.5 %.
+TEST(Frank, AutomaticShapeFollowsThePiecesOfTheContour) {
+  const Environment env = water();
+  const double omega = std::sqrt(0.8 * env.g);
+  auto solve = [&](const Section& s, int n, PotentialShape shape) {
+    FrankOptions o = segments(n);
+    o.shape = shape;
+    return FrankSolver(s, o).solve(std::vector<double>{omega}, env);
+  };
+  const SectionResult ca = solve(semicircle(), 32, PotentialShape::automatic), cc = solve(semicircle(), 32, PotentialShape::constant);
+  EXPECT_EQ(ca.frequencies[0].added_mass, cc.frequencies[0].added_mass);
+  EXPECT_EQ(ca.frequencies[0].damping, cc.frequencies[0].damping);
+  EXPECT_EQ(ca.frequencies[0].exciting, cc.frequencies[0].exciting);
+  EXPECT_NE(ca.summary.method.find("constant on each segment"), std::string::npos) << ca.summary.method;
+  const SectionResult ra = solve(rectangle(), 32, PotentialShape::automatic), rq = solve(rectangle(), 32, PotentialShape::quadratic);
+  EXPECT_EQ(ra.frequencies[0].added_mass, rq.frequencies[0].added_mass);
+  EXPECT_EQ(ra.frequencies[0].exciting, rq.frequencies[0].exciting);
+  EXPECT_NE(ra.summary.method.find("quadratic on the straight pieces (32 segments)"), std::string::npos) << ra.summary.method;
+
+  // Hard chine: bottom z = -1 to y = 0.8, side y = 1 - 0.2 z^2 (68 degrees at the chine).
+  std::vector<Vector2d> p{{0.0, -1.0}};
+  for (int i = 0; i <= 60; ++i) {
+    const double z = -1.0 + i / 60.0;
+    p.emplace_back(1.0 - 0.2 * z * z, z);
+  }
+  const Section chine = make_section(p, "hard chine");
+  const SectionResult h32 = solve(chine, 32, PotentialShape::automatic), h64 = solve(chine, 64, PotentialShape::automatic);
+  const std::string& m = h32.summary.method;
+  const std::size_t at = m.find("quadratic on the straight pieces (");
+  ASSERT_NE(at, std::string::npos) << m;
+  const int quadratic_segments = std::stoi(m.substr(at + 34));
+  std::printf("  hard chine, 32 segments: %d quadratic (the bottom)\n", quadratic_segments);
+  EXPECT_GT(quadratic_segments, 2);
+  EXPECT_LT(quadratic_segments, 30);
+  const SectionHydrodynamics& a = h32.frequencies[0];
+  const SectionHydrodynamics& b = h64.frequencies[0];
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(rel(b.added_mass(k, k), a.added_mass(k, k)), 0.005) << k;
+    EXPECT_LT(rel(b.damping(k, k), a.damping(k, k)), 0.005) << k;
+    EXPECT_LT(rel(a.damping_far_field(k, k), a.damping(k, k)), 0.005) << k;
+    EXPECT_LT(std::abs(a.haskind(k) - a.exciting(k)) / std::abs(a.exciting(k)), 0.005) << k;
+  }
 }
 
 // Sign conventions (e^{+i omega t}): damping positive, a24 = a42, roll axis by the rigid-body
@@ -543,15 +594,19 @@ TEST(Frank, PotentialsOnTheContour) {
     const Vector2d& n = seg.normals[i];
     const double L = 2.0 * seg.lengths[i];
     const double n4 = -m.y() * n.x() + m.x() * n.y();
+    // n_4 is linear along a segment: its rate with the potential's slope completes the integral.
+    const Vector2d t = (seg.nodes[i + 1] - seg.nodes[i]).normalized();
+    const double n4_rate = -t.y() * n.x() + t.x() * n.y(), l = seg.lengths[i];
     q22 += pot.radiation(i, kSway) * n.x() * L;
     q24 += pot.radiation(i, kRoll) * n.x() * L;
-    q42 += pot.radiation(i, kSway) * n4 * L;
+    q42 += pot.radiation(i, kSway) * n4 * L + 2.0 * pot.radiation_slope(i, kSway) * n4_rate * l * l * l / 12.0;
     // Diffraction potential: symmetric part (heave) is the mean of the two sides.
     fd += 0.5 * (pot.diffraction(i, 0) + pot.diffraction(i, 1)) * n.y() * L;
   }
   EXPECT_NEAR(-env.rho * q22.real(), h.added_mass(kSway, kSway), 1e-9 * h.added_mass(kSway, kSway));
   EXPECT_NEAR(env.rho * omega * q22.imag(), h.damping(kSway, kSway), 1e-9 * h.added_mass(kSway, kSway));
-  EXPECT_NEAR(std::abs(q24 - q42) / std::abs(q24), 0.0, 2e-3);
+  std::printf("  rectangle, 32 segments: |q24 - q42| / |q24| = %.2e\n", std::abs(q24 - q42) / std::abs(q24));
+  EXPECT_NEAR(std::abs(q24 - q42) / std::abs(q24), 0.0, 2e-4);
   EXPECT_NEAR(std::abs(cdouble(0, omega * env.rho) * fd - h.diffraction(kHeave)), 0.0, 1e-9 * std::abs(h.exciting(kHeave)));
   // Through solve(omegas) as well.
   const SectionResult r = solver.solve(std::vector<double>{omega}, env);

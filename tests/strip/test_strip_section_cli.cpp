@@ -84,14 +84,21 @@ TEST(SectionCli, LewisMethodAgreesWithFrankOnASemicircle) {
 // --shape quadratic: the rectangle B/T = 2's roll damping at 32 segments within 0.1 % of
 // 256 constant segments (themselves ~0.02 % high; the quadratic shape's own error at 32 is
 // 0.02-0.03 %, the constant shape's ~1 %: docs/frank.md), and the method line says which
-// shape ran.
+// shape ran. The default (automatic) is the quadratic shape on this all-straight contour.
 TEST(SectionCli, QuadraticShapeOnTheRectangle) {
   const std::string rect = kExamples + "rectangle_b2_t1.csv --omega-rad-s 2.8,3.9 --no-plots";
-  const auto q = dir() / "quadratic", c = dir() / "constant", fine = dir() / "constant256";
+  const auto q = dir() / "quadratic", c = dir() / "constant", fine = dir() / "constant256", a = dir() / "automatic";
   const seakeep::test::CliRun r = run(rect + " --shape quadratic --out " + q.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  ASSERT_EQ(run(rect + " --out " + c.string()).code, 0);
-  ASSERT_EQ(run(rect + " --segments 256 --out " + fine.string()).code, 0);
+  ASSERT_EQ(run(rect + " --shape constant --out " + c.string()).code, 0);
+  ASSERT_EQ(run(rect + " --shape constant --segments 256 --out " + fine.string()).code, 0);
+  ASSERT_EQ(run(rect + " --out " + a.string()).code, 0);
+  EXPECT_EQ(coefficient_rows(a / "section_coefficients.csv"), coefficient_rows(q / "section_coefficients.csv"));
+  {
+    std::ifstream csv(a / "section_coefficients.csv");
+    const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("quadratic on the straight pieces (32 segments)"), std::string::npos) << text;
+  }
   const auto rq = coefficient_rows(q / "section_coefficients.csv"), rc = coefficient_rows(c / "section_coefficients.csv"),
              rf = coefficient_rows(fine / "section_coefficients.csv");
   ASSERT_EQ(rq.size(), 2u);

@@ -159,13 +159,17 @@ struct SectionHydrodynamics {
 /// and 60, summed into the exciting forces in eqs. 18-19 and 56-58; STF's psi_j is per unit
 /// displacement, i omega times this one). psi_k is the potential for unit
 /// velocity amplitude of mode k: phi_k = i omega xi_k psi_k, d psi_k / dn = n_k on the body.
-/// Values at the segment midpoints of the result's Segments (PotentialShape::quadratic: the
-/// means over the segments, so that sum psi n_j L gives the sway and heave forces; roll's
-/// n_4 varies along a segment, so its sum is off by ~0.1-0.3 % at 32 segments) (right half; on the mirrored
-/// half psi(-y) = -psi(y) for sway and roll, +psi(y) for heave).
+/// Values at the segment midpoints of the result's Segments (where the potential is quadratic
+/// on a segment: its mean over the segment, so that sum psi n_j L gives the sway and heave
+/// forces exactly; roll's n_4 varies along a segment and needs the slope too) (right half; on
+/// the mirrored half psi(-y) = -psi(y) for sway and roll, +psi(y) for heave).
 struct SectionPotentials {
   double omega = 0.0;
   Eigen::MatrixX3cd radiation;  ///< N x 3 (sway, heave, roll), m^2/s per m/s (m^2/s per rad/s for roll)
+  /// d psi_k / ds on each segment, s the girth from the keel (N x 3; zero where the potential
+  /// is constant on the segment). With it, int psi_k f ds = sum (psi_k f(mid) L + slope f' L^3/12)
+  /// is exact for f linear along a segment (roll's n_4).
+  Eigen::MatrixX3cd radiation_slope;
   /// Diffraction potential of beam waves toward +y per unit wave amplitude at the right-half
   /// midpoints and at their mirror images (N x 2: column 0 at (y, z), column 1 at (-y, z));
   /// zero when FrankOptions::diffraction is false.
@@ -218,19 +222,25 @@ enum class Formulation {
 /// How the potential varies along each segment in the potential formulation (the unknowns
 /// are always the values at the segment midpoints, where the equations are collocated).
 enum class PotentialShape {
-  /// Constant on each segment: the classical low-order panel method (default). Error ~1/N^2,
-  /// with a large constant for roll of a box: b44 changes 0.7-0.85 % from 32 to 64 segments.
+  /// Constant on each segment: the classical low-order panel method. Error ~1/N^2, with a
+  /// large constant for roll of a box: b44 changes 0.7-0.85 % from 32 to 64 segments.
   constant,
   /// Quadratic on each segment through the midpoint values of it and its neighbours on the
   /// same smooth piece (the mirror image at the keel), every radiation integral exact for it,
-  /// roll's n_4 linear along a segment. Opt-in: on straight-sided sections (box, V) every
+  /// roll's n_4 linear along a segment. On straight-sided sections (box, V) every
   /// coefficient changes < 0.06 % from 32 to 64 segments (b44 of the box 0.02 %, error
   /// ~1/N^2.6); on curved sections it gains nothing (the flat segments' geometry error
   /// dominates) and is 0.1-0.2 % further from Ursell/the multipoles at omega^2 R/g = 3 with 32
-  /// segments (docs/frank.md). The diffraction body condition stays at the midpoints, so the
-  /// direct exciting force keeps a 1/N^2 error (0.3 % at 32 segments) while the Haskind
-  /// force converges fast. The potentials handed out are then segment means.
+  /// segments (docs/frank.md). The beam-sea diffraction problem is solved for the total
+  /// potential (dphi/dn = 0 on the body, the incident potential on the right-hand side), so
+  /// the direct exciting force converges like the radiation forces. The potentials handed
+  /// out are segment means, with their slopes (SectionPotentials).
   quadratic,
+  /// Quadratic on the straight pieces of the contour (between corners), constant on the
+  /// curved ones; the constant shape when no piece is straight (default). Each piece gets
+  /// the shape that converges best on it: a box or V section is computed as `quadratic`, a
+  /// circle or a Lewis form exactly as `constant`.
+  automatic,
 };
 
 enum class IrregularFrequencyFix {
@@ -241,7 +251,7 @@ enum class IrregularFrequencyFix {
 struct FrankOptions {
   int segments = 32;              ///< N straight segments on the half contour (4..2000)
   Formulation formulation = Formulation::potential;
-  PotentialShape shape = PotentialShape::constant;  ///< potential formulation only
+  PotentialShape shape = PotentialShape::automatic;  ///< potential formulation only
   Spacing spacing = Spacing::cosine;
   double corner_angle_deg = 25.0; ///< contour turning above this is a corner (kept as a node)
   /// potential: Green's identity = 0 at points of the interior waterline, all equations
@@ -299,6 +309,7 @@ class FrankSolver {
   Segments segments_;
   int lid_count_ = 0;
   std::vector<double> lid_nodes_;
+  bool quadratic_ = false;  // the quadratic shape on some piece (PotentialShape quadratic or automatic)
   // Frequency-independent Rankine parts (ln r1 - ln r2) of the influence coefficients of
   // each body segment and its mirror image, for the symmetric [0] and antisymmetric [1]
   // problems, at every collocation point (body midpoints, then waterline points):
