@@ -173,26 +173,46 @@ Geometry make_geometry(const Mesh& mesh, const PanelOptions& o) {
 
 // Adds the wave part G_w to S and D (per class), rows at `points`. (Eigen's dot() conjugates
 // its first argument: the real normal always goes first.)
-// Subtracts the wave part from the system of each class directly: A(row, j) -= D_w(i, j) and
-// B(row, :) -= S_w(i, j) q(j, :), B held transposed (Bt, n_rhs x rows). S_w is kept only for
+// Writes the system of each class directly: A(row, j) = [2 pi delta] - D0(i, j) - D_w(i, j) and
+// B(row, :) -= S(i, j) q(j, :), B held transposed (Bt, n_rhs x rows). S = S0 + S_w is kept only for
 // the current block of rows (and, on the body, its transposed pairs) and applied to q as one
 // matrix product per block: a complex axpy of n_rhs per pair cost as much as G_w itself.
+//
+// The Rankine parts of the same rows (per class) come in here: A is written once (no copy of
+// D0 into A before), and B starts at zero (no separate product S0 q).
 //
 // `threads` > 1 (one frequency at a time): row blocks are shared out among threads. Every
 // entry of A is written by exactly one block, the one holding min(row, column) on the body
 // (row on the lid), so A needs no locks; the rows of B are accumulated by every block that
 // meets them (transposed pairs), so each thread adds into its own copy of Bt, summed at the end.
+constexpr int kBlock = 64;
+// Per-thread blocks of S, kept from one frequency to the next (no allocation or page faults
+// per frequency).
+struct WaveScratch {
+  std::vector<Eigen::MatrixXcd> S_block, S_transposed;  // per class: kBlock x n, n x kBlock
+};
 void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOptions& o,
                    const std::vector<Vector3d>& points, bool on_body, int row_offset,
-                   std::vector<Eigen::MatrixXcd>& A, std::vector<Eigen::MatrixXcd>& Bt,
-                   const std::vector<Eigen::MatrixXcd>& qt, int threads) {
+                   const std::vector<Eigen::MatrixXd>& S0, const std::vector<Eigen::MatrixXd>& D0,
+                   std::vector<Eigen::MatrixXcd>& A,
+                   std::vector<Eigen::MatrixXcd>& Bt, const std::vector<Eigen::MatrixXcd>& qt, int threads,
+                   std::vector<WaveScratch>& scratch) {
   const int rows = static_cast<int>(points.size()), n = static_cast<int>(g.stored.size());
   auto bits = [&](int m) { return g.sym_x ? m : (m & 1); };
   // Blocks of 64 rows: both A(i, j) (column j) and the transposed A(j, i) (64 columns,
   // consecutive rows) stay within a few cache lines and TLB pages.
-  constexpr int kBlock = 64;
   const int blocks = (rows + kBlock - 1) / kBlock;
   threads = std::max(1, std::min(threads, blocks));
+  if (static_cast<int>(scratch.size()) < threads) scratch.resize(threads);
+  for (int t = 0; t < threads; ++t) {
+    WaveScratch& w = scratch[t];
+    w.S_block.resize(g.classes);
+    w.S_transposed.resize(g.classes);
+    for (int c = 0; c < g.classes; ++c) {
+      if (w.S_block[c].rows() != kBlock || w.S_block[c].cols() != n) w.S_block[c].resize(kBlock, n);
+      if (w.S_transposed[c].rows() != n || w.S_transposed[c].cols() != kBlock) w.S_transposed[c].resize(n, kBlock);
+    }
+  }
   std::vector<std::vector<Eigen::MatrixXcd>> Bt_thread(threads > 1 ? threads : 0);
   std::exception_ptr failure;
   std::atomic<bool> failed{false};
@@ -200,10 +220,14 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
   {
   std::vector<cdouble> s(g.images), d(g.images), s_t(g.images), d_t(g.images);
   std::vector<Eigen::MatrixXcd>* Bt_out = &Bt;
-  // S_w of the block's rows (block row, column j) and of the transposed pairs (row j, block
+  int me = 0;
+#ifdef _OPENMP
+  if (threads > 1) me = omp_get_thread_num();
+#endif
+  // S of the block's rows (block row, column j) and of the transposed pairs (row j, block
   // column), per class.
-  std::vector<Eigen::MatrixXcd> S_block(g.classes, Eigen::MatrixXcd(kBlock, n)),
-      S_transposed(g.classes, Eigen::MatrixXcd(on_body ? n : 0, kBlock));
+  std::vector<Eigen::MatrixXcd>& S_block = scratch[me].S_block;
+  std::vector<Eigen::MatrixXcd>& S_transposed = scratch[me].S_transposed;
 #ifdef _OPENMP
   if (threads > 1) {
     auto& mine = Bt_thread[omp_get_thread_num()];
@@ -278,15 +302,17 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
             dt += chi * d_t[m];
           }
         }
-        A[c](row_offset + i, j) -= dd;
-        S_block[c](i - i0, j) = ss;
+        // (-D0 + 2 pi) - D_w on the diagonal, -D0 - D_w elsewhere
+        const double a0 = on_body && i == j ? -D0[c](i, j) + 2.0 * kPi : -D0[c](i, j);
+        A[c](row_offset + i, j) = a0 - dd;
+        S_block[c](i - i0, j) = ss + S0[c](i, j);
         if (both) {
-          A[c](row_offset + j, i) -= dt;
-          S_transposed[c](j, i - i0) = st;
+          A[c](row_offset + j, i) = -D0[c](j, i) - dt;
+          S_transposed[c](j, i - i0) = st + S0[c](j, i);
         }
       }
     }
-   // B(row, :) -= sum_j S_w(row, j) q(j, :), in Bt's transposed layout.
+   // B(row, :) -= sum_j S(row, j) q(j, :), in Bt's transposed layout.
    for (int c = 0; c < g.classes; ++c) {
      (*Bt_out)[c].middleCols(row_offset + i0, bs).noalias() -=
          qt[c].middleCols(j0, n - j0) * S_block[c].block(0, j0, bs, n - j0).transpose();
@@ -390,6 +416,7 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
   // Per-thread workspace, reused from one frequency to the next (no page faults per solve).
   std::vector<Eigen::MatrixXcd> A(g.classes), Bt(g.classes), qt(g.classes);
   Eigen::MatrixXcd B;
+  std::vector<WaveScratch> scratch;
 #pragma omp for schedule(dynamic, 1)
   for (int q = 0; q < static_cast<int>(problems.size()); ++q) {
    try {
@@ -416,6 +443,7 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
       for (int i = 0; i < n; ++i)
         for (int col = 0; col < n_rhs; ++col) vn(m * n + i, col) = normal_velocity(col, m, i);
     const int rows = n + n_lid;
+    const bool waves = o.free_surface == FreeSurface::waves;
     for (int c = 0; c < g.classes; ++c) {
       // Parity components of the normal velocities: q_c(i) = (1/M) sum_m chi_c(m) v_m(i).
       Eigen::MatrixXcd qc = Eigen::MatrixXcd::Zero(n, n_rhs);
@@ -425,8 +453,13 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
       // The Rankine part: A = 2 pi I - D0 (body rows), -D0 (lid rows); B = -S0 q.
       A[c].resize(rows, n);
       detail::prefer_huge_pages(A[c].data(), sizeof(cdouble) * A[c].size());
+      if (waves) {  // A and B with the Rankine parts, all of them in add_wave_part
+        Bt[c].setZero(n_rhs, rows);
+        continue;
+      }
       A[c].topRows(n) = -g.D0[c].cast<cdouble>();
       A[c].topRows(n).diagonal().array() += 2.0 * kPi;
+      if (n_lid > 0) A[c].bottomRows(n_lid) = -g.D0_lid[c].cast<cdouble>();
       // S0 is real: one real product with [Re q, Im q] reads it once.
       Eigen::MatrixXd q_re_im(n, 2 * n_rhs);
       q_re_im << qc.real(), qc.imag();
@@ -435,17 +468,18 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
       Bt[c].leftCols(n).real() = b.leftCols(n_rhs).transpose();
       Bt[c].leftCols(n).imag() = b.rightCols(n_rhs).transpose();
       if (n_lid > 0) {
-        A[c].bottomRows(n_lid) = -g.D0_lid[c].cast<cdouble>();
         b = -(g.S0_lid[c] * q_re_im);
         Bt[c].rightCols(n_lid).real() = b.leftCols(n_rhs).transpose();
         Bt[c].rightCols(n_lid).imag() = b.rightCols(n_rhs).transpose();
       }
     }
     std::unique_ptr<GreenFunction> green;
-    if (o.free_surface == FreeSurface::waves) {
+    if (waves) {
       green = make_green_function(K, env.depth);
-      add_wave_part(g, *green, o, centroids, true, 0, A, Bt, qt, assembly_threads);
-      if (n_lid > 0) add_wave_part(g, *green, o, g.lid_points, false, n, A, Bt, qt, assembly_threads);
+      add_wave_part(g, *green, o, centroids, true, 0, g.S0, g.D0, A, Bt, qt, assembly_threads, scratch);
+      if (n_lid > 0)
+        add_wave_part(g, *green, o, g.lid_points, false, n, g.S0_lid, g.D0_lid, A, Bt, qt, assembly_threads,
+                      scratch);
     }
     assembly_time[q] = seconds_since(ta);
     const auto ts = Clock::now();
