@@ -18,6 +18,10 @@ void zgels_(const char* trans, const int* m, const int* n, const int* nrhs, std:
 void ztrcon_(const char* norm, const char* uplo, const char* diag, const int* n, const std::complex<double>* a,
              const int* lda, double* rcond, std::complex<double>* work, double* rwork, int* info, std::size_t,
              std::size_t, std::size_t);
+void zgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const std::complex<double>* alpha, const std::complex<double>* a, const int* lda,
+            const std::complex<double>* b, const int* ldb, const std::complex<double>* beta,
+            std::complex<double>* c, const int* ldc, std::size_t, std::size_t);
 void openblas_set_num_threads(int);
 int openblas_get_num_procs(void);
 }
@@ -36,6 +40,22 @@ bool lapack_available() {
 void set_blas_threads([[maybe_unused]] int threads) {
 #ifdef SEAKEEP_HAVE_LAPACK
   openblas_set_num_threads(threads > 0 ? threads : openblas_get_num_procs());
+#endif
+}
+
+void subtract_product_transposed(const Eigen::Ref<const Eigen::MatrixXcd>& A,
+                                 const Eigen::Ref<const Eigen::MatrixXcd>& B, Eigen::Ref<Eigen::MatrixXcd> C) {
+  if (A.rows() != C.rows() || B.rows() != C.cols() || A.cols() != B.cols())
+    throw NumericalError("subtract_product_transposed: inconsistent matrix sizes");
+  if (C.size() == 0 || A.cols() == 0) return;
+#ifdef SEAKEEP_HAVE_LAPACK
+  const int m = static_cast<int>(C.rows()), n = static_cast<int>(C.cols()), k = static_cast<int>(A.cols());
+  const int lda = static_cast<int>(A.outerStride()), ldb = static_cast<int>(B.outerStride()),
+            ldc = static_cast<int>(C.outerStride());
+  const std::complex<double> minus_one(-1.0), one(1.0);
+  zgemm_("N", "T", &m, &n, &k, &minus_one, A.data(), &lda, B.data(), &ldb, &one, C.data(), &ldc, 1, 1);
+#else
+  C.noalias() -= A * B.transpose();
 #endif
 }
 

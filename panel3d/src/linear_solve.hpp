@@ -18,4 +18,10 @@ bool lapack_available();
 /// Limits the BLAS threads (1 inside parallel frequency loops; 0 restores one per core).
 void set_blas_threads(int threads);
 
+/// C -= A B^T (complex; blocks of column-major matrices): zgemm when LAPACK (OpenBLAS) is
+/// compiled in, about twice Eigen's speed for the wave part's 7 x n x 64 products, else Eigen.
+/// Called from several threads at once: the caller keeps BLAS on one thread meanwhile.
+void subtract_product_transposed(const Eigen::Ref<const Eigen::MatrixXcd>& A,
+                                 const Eigen::Ref<const Eigen::MatrixXcd>& B, Eigen::Ref<Eigen::MatrixXcd> C);
+
 }  // namespace seakeep::panel3d::detail

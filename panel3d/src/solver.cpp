@@ -314,11 +314,11 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
     }
    // B(row, :) -= sum_j S(row, j) q(j, :), in Bt's transposed layout.
    for (int c = 0; c < g.classes; ++c) {
-     (*Bt_out)[c].middleCols(row_offset + i0, bs).noalias() -=
-         qt[c].middleCols(j0, n - j0) * S_block[c].block(0, j0, bs, n - j0).transpose();
+     detail::subtract_product_transposed(qt[c].middleCols(j0, n - j0), S_block[c].block(0, j0, bs, n - j0),
+                                         (*Bt_out)[c].middleCols(row_offset + i0, bs));
      if (on_body)
-       (*Bt_out)[c].middleCols(j0, n - j0).noalias() -=
-           qt[c].middleCols(i0, bs) * S_transposed[c].block(j0, 0, n - j0, bs).transpose();
+       detail::subtract_product_transposed(qt[c].middleCols(i0, bs), S_transposed[c].block(j0, 0, n - j0, bs),
+                                           (*Bt_out)[c].middleCols(j0, n - j0));
    }
    } catch (...) {
 #pragma omp critical(wave_part_failure)
@@ -476,10 +476,13 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
     std::unique_ptr<GreenFunction> green;
     if (waves) {
       green = make_green_function(K, env.depth);
+      // add_wave_part's threads call BLAS themselves: on one BLAS thread each
+      if (threads == 1) detail::set_blas_threads(1);
       add_wave_part(g, *green, o, centroids, true, 0, g.S0, g.D0, A, Bt, qt, assembly_threads, scratch);
       if (n_lid > 0)
         add_wave_part(g, *green, o, g.lid_points, false, n, g.S0_lid, g.D0_lid, A, Bt, qt, assembly_threads,
                       scratch);
+      if (threads == 1) detail::set_blas_threads(0);
     }
     assembly_time[q] = seconds_since(ta);
     const auto ts = Clock::now();
