@@ -212,6 +212,7 @@ void interpolate_section(const std::vector<double>& grid, const std::vector<Sect
   pot = SectionPotentials{};
   pot.omega = w;
   pot.radiation = Eigen::MatrixX3cd::Zero(ps[i].radiation.rows(), 3);
+  pot.radiation_slope = Eigen::MatrixX3cd::Zero(ps[i].radiation.rows(), 3);
   for (int a = 0; a < 4; ++a) {
     const SectionHydrodynamics& q = hs[i + a];
     h.added_mass += c[a] * q.added_mass;
@@ -220,6 +221,7 @@ void interpolate_section(const std::vector<double>& grid, const std::vector<Sect
     h.wave_amplitude += c[a] * q.wave_amplitude;
     h.condition = std::max(h.condition, q.condition);
     if (ps[i + a].radiation.rows() == pot.radiation.rows()) pot.radiation += c[a] * ps[i + a].radiation;
+    if (ps[i + a].radiation_slope.rows() == pot.radiation.rows()) pot.radiation_slope += c[a] * ps[i + a].radiation_slope;
   }
 }
 

@@ -319,11 +319,14 @@ SectionalExcitation sectional_excitation(const FrankSolver& solver, const Sectio
   auto exponent = [&](double y, double z) { return cdouble(k * z, -k * y * sb); };
   // Diffraction (STF): D_j = rho i w int n_j phi_D dl = -rho i w int psi_j d phi_I/dn dl,
   // with d phi_I/dn = (i g/w_0) k e^{E} (n_z - i sin b n_y) (the x-derivative dropped, slender
-  // body), psi_j constant on each segment (the collocation value), the exponential exact.
+  // body), psi_j linear on each segment (its mean and, where the Frank solver's potential is
+  // quadratic, its slope), the exponential exact: int (psi + psi' (s - L/2)) e^{E} ds
+  // = L e^{E0} [psi phi1(dE) + psi' L (phi2(dE) - phi1(dE)/2)].
   const Segments& seg = solver.segments();
   const int N = seg.size();
   if (potentials.radiation.rows() != N)
     throw InputError("sectional_excitation: potentials do not match the section's segments");
+  const bool slopes = potentials.radiation_slope.rows() == N;
   const double w = wave.omega_e;
   const cdouble amp = kI * g / wave.omega * k;
   Eigen::Vector3cd integral = Eigen::Vector3cd::Zero();
@@ -333,12 +336,14 @@ SectionalExcitation sectional_excitation(const FrankSolver& solver, const Sectio
       const Vector2d p0(sy * seg.nodes[j].x(), seg.nodes[j].y()), p1(sy * seg.nodes[j + 1].x(), seg.nodes[j + 1].y());
       const Vector2d nrm(sy * seg.normals[j].x(), seg.normals[j].y());
       const cdouble e0 = exponent(p0.x(), p0.y()), de = exponent(p1.x(), p1.y()) - e0;
-      const cdouble dphi_dn = amp * seg.lengths[j] * std::exp(e0) * phi1(de) * cdouble(nrm.y(), -sb * nrm.x());
+      const cdouble scale = amp * seg.lengths[j] * std::exp(e0) * cdouble(nrm.y(), -sb * nrm.x());
+      const cdouble ph1 = phi1(de);
+      const cdouble dphi_dn = scale * ph1, dphi_dn_moment = scale * seg.lengths[j] * (phi2(de) - 0.5 * ph1);
       for (int m = 0; m < 3; ++m) {
-        cdouble psi = potentials.radiation(j, m);
-        if (w < 0.0) psi = std::conj(psi);
+        cdouble psi = potentials.radiation(j, m), slope = slopes ? potentials.radiation_slope(j, m) : 0.0;
+        if (w < 0.0) psi = std::conj(psi), slope = std::conj(slope);
         const double parity = (side == 1 && m != kHeave) ? -1.0 : 1.0;  // psi(-y) = -psi(y) for sway, roll
-        integral(m) += parity * psi * dphi_dn;
+        integral(m) += parity * (psi * dphi_dn + slope * dphi_dn_moment);
       }
     }
   }

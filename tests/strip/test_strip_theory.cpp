@@ -527,6 +527,38 @@ TEST(SectionalExcitation, MatchesFrankBeamSeaForces) {
   }
 }
 
+// On a straight-sided section the Frank potentials are quadratic on each segment and come with
+// their slopes: STF's beam-sea diffraction integral from them equals the section's direct
+// diffraction force (total-potential solution, exact for it up to the shape) far closer than
+// from the segment means alone (printed).
+TEST(SectionalExcitation, PotentialSlopesOnAStraightSidedSection) {
+  const Section box = make_section({{0.0, -1.0}, {1.0, -1.0}, {1.0, 0.0}}, "box B/T = 2");
+  FrankOptions fo;
+  fo.potentials = true;
+  const FrankSolver solver(box, fo);
+  const Environment env{1000.0, 9.81, kDeepWater};
+  double worst_means = 0.0;
+  for (double kt : {0.3, 0.8, 1.5}) {
+    const double w = std::sqrt(kt * env.g);
+    SectionPotentials pot;
+    const SectionHydrodynamics h = solver.solve(w, env, &pot);
+    const WaveCondition wave = wave_condition(0.0, kPi / 2, w, env);
+    const SectionalExcitation with = sectional_excitation(solver, pot, wave, env);
+    SectionPotentials means = pot;
+    means.radiation_slope.resize(0, 3);
+    const SectionalExcitation without = sectional_excitation(solver, means, wave, env);
+    for (int j : {kSway, kHeave, kRoll}) {
+      const double scale = std::abs(h.exciting(j));
+      const double e1 = std::abs(with.diffraction(j) - h.diffraction(j)) / scale;
+      const double e0 = std::abs(without.diffraction(j) - h.diffraction(j)) / scale;
+      std::printf("  omega^2 T/g %.1f mode %d: |D_STF - D_Frank| / |F| with slopes %.2e, means only %.2e\n", kt, j, e1, e0);
+      EXPECT_LT(e1, 2e-4) << j << " " << kt;
+      worst_means = std::max(worst_means, e0);
+    }
+  }
+  EXPECT_GT(worst_means, 1e-3);  // the means alone miss it (heave at 1.5: 3.5e-3)
+}
+
 // ------------------------------------------------------------------------------------------
 // Points and spectral statistics
 // ------------------------------------------------------------------------------------------
