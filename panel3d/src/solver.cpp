@@ -2,6 +2,7 @@
 #include "seakeep/panel3d/solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -213,12 +214,26 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
       if (w.S_transposed[c].rows() != n || w.S_transposed[c].cols() != kBlock) w.S_transposed[c].resize(n, kBlock);
     }
   }
+  // The near-field test |x - image of centroid| < gauss_ratio * radius per (image, panel),
+  // decided on the squared distance (no sqrt) unless it is within 1e-12 of the bound.
+  struct NearTest {
+    Vector3d image;
+    double r, r2_lo, r2_hi;
+  };
+  std::vector<NearTest> near_test(static_cast<std::size_t>(g.images) * n);
+  for (int m = 0; m < g.images; ++m)
+    for (int j = 0; j < n; ++j) {
+      const Panel& p = g.image[m][j];
+      const double r = o.gauss_ratio * p.radius;
+      near_test[m * n + j] = {Vector3d(p.centroid.x(), p.centroid.y(), -p.centroid.z()), r,
+                              r * r * (1.0 - 1e-12), r * r * (1.0 + 1e-12)};
+    }
   std::vector<std::vector<Eigen::MatrixXcd>> Bt_thread(threads > 1 ? threads : 0);
   std::exception_ptr failure;
   std::atomic<bool> failed{false};
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-  std::vector<cdouble> s(g.images), d(g.images), s_t(g.images), d_t(g.images);
+  std::array<cdouble, 4> s, d, s_t, d_t;  // per image (at most 4)
   std::vector<Eigen::MatrixXcd>* Bt_out = &Bt;
   int me = 0;
 #ifdef _OPENMP
@@ -235,9 +250,16 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
     Bt_out = &mine;
   }
 #endif
-  auto near = [&](const Vector3d& x, const Panel& p) {
-    const Vector3d image(p.centroid.x(), p.centroid.y(), -p.centroid.z());
-    return (x - image).norm() < o.gauss_ratio * p.radius;
+  auto near = [&](const Vector3d& x, int m, int j) {
+    const NearTest& t = near_test[m * n + j];
+    const double d2 = (x - t.image).squaredNorm();
+    if (d2 < t.r2_lo) return true;
+    if (d2 > t.r2_hi) return false;
+    return std::sqrt(d2) < t.r;  // = (x - image).norm() < r
+  };
+  // n . grad for a real normal (the complex cast's dot() multiplied by zero imaginary parts)
+  auto normal_dot = [](const Vector3d& nv, const Vector3cd& grad) {
+    return nv.x() * grad.x() + nv.y() * grad.y() + nv.z() * grad.z();
   };
   auto integrate = [&](const Vector3d& x, int m, int j, cdouble& value, cdouble& dipole) {
     const Panel& p = g.image[m][j];
@@ -246,7 +268,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
     for (const QuadraturePoint& q : g.quadrature[m][j]) {
       const GreenValue v = green.evaluate(x, q.point);
       value += q.weight * v.value;
-      dipole += q.weight * p.normal.cast<cdouble>().dot(v.grad_source);
+      dipole += q.weight * normal_dot(p.normal, v.grad_source);
     }
   };
 #pragma omp for schedule(dynamic, 1)
@@ -268,20 +290,19 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
       bool both = on_body && j != i;
       for (int m = 0; m < g.images; ++m) {
         const Panel& pj = g.image[m][j];
-        const bool near_ij = near(x, pj);
+        const bool near_ij = near(x, m, j);
         if (!near_ij) {
           const GreenValue v = green.evaluate(x, pj.centroid);
           s[m] = v.value * pj.area;
-          d[m] = pj.normal.cast<cdouble>().dot(v.grad_source) * pj.area;
+          d[m] = normal_dot(pj.normal, v.grad_source) * pj.area;
           if (both) {
             const Panel& pi = g.stored[i];
             const Vector3d xj = g.stored[j].centroid;
-            const Panel& pi_m = g.image[m][i];
-            if (!near(xj, pi_m)) {
+            if (!near(xj, m, i)) {
               // entry (j, i, m): G_w(x_j, m x_i) = G_w(x_i, m x_j); its source gradient is
               // the field gradient here, reflected: dot with the stored normal of i.
               s_t[m] = v.value * pi.area;
-              d_t[m] = pi.normal.cast<cdouble>().dot(v.grad_field) * pi.area;
+              d_t[m] = normal_dot(pi.normal, v.grad_field) * pi.area;
             } else {
               integrate(xj, m, i, s_t[m], d_t[m]);
             }
@@ -292,14 +313,17 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
         }
       }
       for (int c = 0; c < g.classes; ++c) {
-        cdouble ss = 0.0, dd = 0.0, st = 0.0, dt = 0.0;
-        for (int m = 0; m < g.images; ++m) {
-          const double chi = character(c, bits(m));
-          ss += chi * s[m];
-          dd += chi * d[m];
-          if (both) {
-            st += chi * s_t[m];
-            dt += chi * d_t[m];
+        cdouble ss = s[0], dd = d[0], st = s_t[0], dt = d_t[0];  // one image: chi = 1
+        if (g.images > 1) {
+          ss = dd = st = dt = 0.0;
+          for (int m = 0; m < g.images; ++m) {
+            const double chi = character(c, bits(m));
+            ss += chi * s[m];
+            dd += chi * d[m];
+            if (both) {
+              st += chi * s_t[m];
+              dt += chi * d_t[m];
+            }
           }
         }
         // (-D0 + 2 pi) - D_w on the diagonal, -D0 - D_w elsewhere
