@@ -44,11 +44,16 @@ void set_blas_threads([[maybe_unused]] int threads) {
 }
 
 void subtract_product_transposed(const Eigen::Ref<const Eigen::MatrixXcd>& A,
-                                 const Eigen::Ref<const Eigen::MatrixXcd>& B, Eigen::Ref<Eigen::MatrixXcd> C) {
+                                 const Eigen::Ref<const Eigen::MatrixXcd>& B, Eigen::Ref<Eigen::MatrixXcd> C,
+                                 [[maybe_unused]] bool use_blas) {
   if (A.rows() != C.rows() || B.rows() != C.cols() || A.cols() != B.cols())
     throw NumericalError("subtract_product_transposed: inconsistent matrix sizes");
   if (C.size() == 0 || A.cols() == 0) return;
 #ifdef SEAKEEP_HAVE_LAPACK
+  if (!use_blas) {
+    C.noalias() -= A * B.transpose();
+    return;
+  }
   const int m = static_cast<int>(C.rows()), n = static_cast<int>(C.cols()), k = static_cast<int>(A.cols());
   const int lda = static_cast<int>(A.outerStride()), ldb = static_cast<int>(B.outerStride()),
             ldc = static_cast<int>(C.outerStride());

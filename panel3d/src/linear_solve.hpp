@@ -19,9 +19,11 @@ bool lapack_available();
 void set_blas_threads(int threads);
 
 /// C -= A B^T (complex; blocks of column-major matrices): zgemm when LAPACK (OpenBLAS) is
-/// compiled in, about twice Eigen's speed for the wave part's 7 x n x 64 products, else Eigen.
-/// Called from several threads at once: the caller keeps BLAS on one thread meanwhile.
+/// compiled in and `use_blas` (PanelOptions::use_lapack), about twice Eigen's speed for the
+/// wave part's 7 x n x 64 products, else Eigen. Called from several threads at once: the
+/// caller keeps BLAS on one thread meanwhile.
 void subtract_product_transposed(const Eigen::Ref<const Eigen::MatrixXcd>& A,
-                                 const Eigen::Ref<const Eigen::MatrixXcd>& B, Eigen::Ref<Eigen::MatrixXcd> C);
+                                 const Eigen::Ref<const Eigen::MatrixXcd>& B, Eigen::Ref<Eigen::MatrixXcd> C,
+                                 bool use_blas = true);
 
 }  // namespace seakeep::panel3d::detail

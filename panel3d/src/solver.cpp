@@ -339,10 +339,10 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
    // B(row, :) -= sum_j S(row, j) q(j, :), in Bt's transposed layout.
    for (int c = 0; c < g.classes; ++c) {
      detail::subtract_product_transposed(qt[c].middleCols(j0, n - j0), S_block[c].block(0, j0, bs, n - j0),
-                                         (*Bt_out)[c].middleCols(row_offset + i0, bs));
+                                         (*Bt_out)[c].middleCols(row_offset + i0, bs), o.use_lapack);
      if (on_body)
        detail::subtract_product_transposed(qt[c].middleCols(i0, bs), S_transposed[c].block(j0, 0, n - j0, bs),
-                                           (*Bt_out)[c].middleCols(j0, n - j0));
+                                           (*Bt_out)[c].middleCols(j0, n - j0), o.use_lapack);
    }
    } catch (...) {
 #pragma omp critical(wave_part_failure)

@@ -115,6 +115,26 @@ TEST(Solver, SymmetryClassesGiveTheFullSolution) {
       EXPECT_NEAR(A(i, j), A(j, i), 1e-2 * std::sqrt(std::abs(A(i, i) * A(j, j))) + 1e-9 * scale) << i << j;
 }
 
+// solver = "eigen" (use_lapack false) runs without OpenBLAS, the wave-part products included,
+// and gives the LAPACK path's results to rounding (no symmetry, waves, with the lid).
+TEST(Solver, EigenAndLapackPathsAgree) {
+  const Mesh quarter = hemisphere_mesh(1.0, 6, 24, true, false);
+  Mesh full = quarter;
+  full.panels = quarter.full_panels();
+  full.symmetric_x = full.symmetric_y = false;
+  PanelOptions o = limit(FreeSurface::waves);
+  o.threads = 1;
+  const FrequencySolution a = solve_one(full, o, 2.0);
+  o.use_lapack = false;
+  const FrequencySolution b = solve_one(full, o, 2.0);
+  const double scale = a.added_mass(2, 2);
+  EXPECT_LT((a.added_mass - b.added_mass).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  EXPECT_LT((a.damping - b.damping).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  ASSERT_EQ(a.waves.size(), 1u);
+  const double f = a.waves[0].froude_krylov.cwiseAbs().maxCoeff();
+  EXPECT_LT((a.waves[0].diffraction - b.waves[0].diffraction).cwiseAbs().maxCoeff(), 1e-9 * f);
+}
+
 // The speed corrections of STF (1970) satisfy the Timman-Newman (1962) relations
 // A_ij(U) = A_ji(-U), B_ij(U) = B_ji(-U) for a zero-speed symmetric A0, B0, and vanish at U = 0.
 TEST(Solver, SpeedCorrectionsSatisfyTimmanNewman) {

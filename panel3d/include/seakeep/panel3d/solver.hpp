@@ -42,7 +42,7 @@ struct PanelOptions {
   FreeSurface free_surface = FreeSurface::waves;
   double near_field_ratio = 6.0;  ///< exact Rankine integrals within this many panel radii
   double gauss_ratio = 3.0;       ///< 2x2 Gauss on G_w when the image distance r1 < ratio * radius
-  bool use_lapack = true;         ///< OpenBLAS zgetrf/zgels when built with LAPACK (faster)
+  bool use_lapack = true;         ///< OpenBLAS (zgetrf/zgels; zgemm in the wave-part assembly) when built with LAPACK (faster)
   int threads = 0;                ///< frequencies solved in parallel (0: OpenMP default); a single frequency shares its wave-part assembly among them
   bool progress = false;          ///< progress bar on stderr
   bool keep_potentials = false;   ///< keep the potentials on the panels in the solution
