@@ -135,8 +135,8 @@ int run_section(const Arguments& arguments) {
       if (n != std::floor(n)) throw InputError({"command line", 0}, "--segments", *args.value("--segments"), "must be a whole number");
       options.segments = static_cast<int>(n);
     }
-    // automatic (default): quadratic on the straight pieces, where it converges fastest,
-    // constant on the curved ones, where it gains nothing (strip/section.hpp, PotentialShape).
+    // automatic (default): quadratic on contours with a straight piece, where it converges
+    // fastest, constant on wholly curved ones, where it gains nothing (strip/section.hpp).
     options.shape = shape == "quadratic"  ? strip::PotentialShape::quadratic
                     : shape == "constant" ? strip::PotentialShape::constant
                                           : strip::PotentialShape::automatic;

@@ -401,13 +401,12 @@ FrankSolver::FrankSolver(Section section, const FrankOptions& options)
     else
       for (int i = c; i < N; ++i) ++piece[i];
   }
-  // PotentialShape::automatic: quadratic only on the straight pieces (every node within
-  // 1e-9 of the piece's length from its chord), constant elsewhere, the constant shape
-  // throughout when no piece is straight.
-  const int pieces = N > 0 ? piece[N - 1] + 1 : 0;
-  std::vector<char> quadratic_piece(pieces, 1);
+  // PotentialShape::automatic: the constant shape when no piece of the contour is straight
+  // (every node within 1e-9 of the piece's length from its chord), else the quadratic one on
+  // every piece (on a hard-chine section it beats both the constant shape and a mix).
   if (options_.shape == PotentialShape::automatic) {
-    for (int k = 0, i = 0; k < pieces; ++k) {
+    bool straight_piece = false;
+    for (int k = 0, i = 0; i < N; ++k) {
       const int i0 = i;
       while (i < N && piece[i] == k) ++i;
       const Vector2d a = segments_.nodes[i0], chord = segments_.nodes[i] - a;
@@ -416,9 +415,9 @@ FrankSolver::FrankSolver(Section section, const FrankOptions& options)
         const Vector2d d = segments_.nodes[m] - a;
         off = std::max(off, std::abs(chord.x() * d.y() - chord.y() * d.x()) / chord.norm());
       }
-      quadratic_piece[k] = off <= 1e-9 * chord.norm();
+      straight_piece = straight_piece || off <= 1e-9 * chord.norm();
     }
-    if (std::none_of(quadratic_piece.begin(), quadratic_piece.end(), [](char q) { return q; })) return;
+    if (!straight_piece) return;
   }
   quadratic_ = true;
   const bool submerged = section_.kind == SectionKind::submerged;
@@ -448,7 +447,6 @@ FrankSolver::FrankSolver(Section section, const FrankOptions& options)
     };
     stencils_[s].assign(N, Stencil{});
     for (int j = 0; j < N; ++j) {
-      if (!quadratic_piece[piece[j]]) continue;  // constant on this piece: a zero stencil
       Point l1, l2, r1, r2;
       const bool hl1 = point(j, j - 1, l1), hr1 = point(j, j + 1, r1);
       const bool hl2 = hl1 && point(j, j - 2, l2), hr2 = hr1 && point(j, j + 2, r2);
@@ -1172,19 +1170,15 @@ SectionResult FrankSolver::solve(const std::vector<double>& omegas, const Enviro
   const bool source = options_.formulation == Formulation::source;
   {
     std::ostringstream m;
-    int quadratic_segments = 0;
-    if (quadratic_)
-      for (const Stencil& st : stencils_[0]) quadratic_segments += st.first[0] != 0.0 || st.first[1] != 0.0;
     m << "close-fit (Frank 1967), ";
     if (source)
       m << "source strengths";
-    else if (options_.shape == PotentialShape::quadratic)
-      m << "potential (Green's identity), quadratic on each segment";
     else if (quadratic_)
-      m << "potential (Green's identity), quadratic on the straight pieces (" << quadratic_segments
-        << " segments), constant on the rest";
+      m << "potential (Green's identity), quadratic on each segment"
+        << (options_.shape == PotentialShape::automatic ? " (automatic: the contour has a straight piece)" : "");
     else
-      m << "potential (Green's identity), constant on each segment";
+      m << "potential (Green's identity), constant on each segment"
+        << (options_.shape == PotentialShape::automatic ? " (automatic: no straight piece)" : "");
     m << " on " << segments_.size() << " segments of the half contour ("
       << (options_.spacing == Spacing::cosine ? "cosine" : "uniform") << " spacing, "
       << segments_.corners.size() << " corners kept)";

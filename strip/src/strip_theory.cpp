@@ -427,9 +427,11 @@ StripResult solve_strip(const offsets::Case& c, const StripOptions& options) {
                         format_number(wanted.front()) + ", " + format_number(wanted.back()) + "] rad/s and interpolated "
                         "(cubic in ln omega) to the " + std::to_string(wanted.size()) + " distinct |omega_e| ([strip] frequency_grid)");
   }
+  int quadratic_stations = 0;  // PotentialShape::automatic: the stations with a straight piece
   for (std::size_t i = 0; i < out.stations.size(); ++i) {
     StationResult& st = out.stations[i];
     const FrankSolver solver(st.section, fo);
+    quadratic_stations += solver.quadratic_shape();
     st.summary.method = st.section.kind == SectionKind::degenerate ? "none (degenerate section)" : "Frank close-fit";
     std::vector<SectionHydrodynamics> hs;
     std::vector<SectionPotentials> ps;
@@ -535,7 +537,8 @@ StripResult solve_strip(const offsets::Case& c, const StripOptions& options) {
   method << (options.variant == StripVariant::stf ? "Salvesen-Tuck-Faltinsen" : "ordinary (Gerritsma-Beukelman)")
          << " strip theory, " << sum.stations << " " << spacing_name(options.spacing) << " stations over x = ["
          << format_number(x_aft) << ", " << format_number(x_fore) << "] m, Frank close-fit " << fo.segments
-         << " segments per half section, roll damping " << damping_name(options.roll_damping);
+         << " segments per half section (potential quadratic on the segments of " << quadratic_stations << " of "
+         << out.stations.size() << " stations, constant on the rest), roll damping " << damping_name(options.roll_damping);
   sum.method = method.str();
   if (!sum.warnings.empty()) sum.status = StripSummary::Status::warning;
   return out;

@@ -418,28 +418,30 @@ TEST(Frank, QuadraticShapeConvergesFasterOnStraightSides) {
   EXPECT_LT(rel(inf32, inf128), 0.005);
 }
 
-// PotentialShape::automatic (the default) gives each smooth piece of the contour its shape:
-// the semicircle (one curved piece) is computed exactly as with the constant shape, the
-// rectangle (two straight pieces) exactly as with the quadratic one, and a hard-chine
-// section (flat bottom, corner, curved side) mixes them, and still converges (32 -> 64
-// < 0.5 %) with Haskind and energy within 0.5 %.
-TEST(Frank, AutomaticShapeFollowsThePiecesOfTheContour) {
+// PotentialShape::automatic (the default): the semicircle (one curved piece) is computed
+// exactly as with the constant shape, the rectangle and a hard-chine section (flat bottom,
+// corner, curved side) exactly as with the quadratic one. On the hard chine the quadratic
+// shape beats the constant one everywhere (against 512 segments at omega^2 T/g = 0.3-3 the
+// worst coefficient's error at 32 segments is 2-25x smaller, Haskind 15-160x closer), and a mix
+// (quadratic on the bottom only) fell in between (Haskind 0.53 % at 3): hence all or nothing.
+TEST(Frank, AutomaticShapeFollowsTheContour) {
   const Environment env = water();
-  const double omega = std::sqrt(0.8 * env.g);
-  auto solve = [&](const Section& s, int n, PotentialShape shape) {
+  auto solve = [&](const Section& s, int n, PotentialShape shape, double kt) {
     FrankOptions o = segments(n);
     o.shape = shape;
-    return FrankSolver(s, o).solve(std::vector<double>{omega}, env);
+    return FrankSolver(s, o).solve(std::vector<double>{std::sqrt(kt * env.g)}, env);
   };
-  const SectionResult ca = solve(semicircle(), 32, PotentialShape::automatic), cc = solve(semicircle(), 32, PotentialShape::constant);
+  const SectionResult ca = solve(semicircle(), 32, PotentialShape::automatic, 0.8),
+                      cc = solve(semicircle(), 32, PotentialShape::constant, 0.8);
   EXPECT_EQ(ca.frequencies[0].added_mass, cc.frequencies[0].added_mass);
   EXPECT_EQ(ca.frequencies[0].damping, cc.frequencies[0].damping);
   EXPECT_EQ(ca.frequencies[0].exciting, cc.frequencies[0].exciting);
-  EXPECT_NE(ca.summary.method.find("constant on each segment"), std::string::npos) << ca.summary.method;
-  const SectionResult ra = solve(rectangle(), 32, PotentialShape::automatic), rq = solve(rectangle(), 32, PotentialShape::quadratic);
+  EXPECT_NE(ca.summary.method.find("constant on each segment (automatic"), std::string::npos) << ca.summary.method;
+  const SectionResult ra = solve(rectangle(), 32, PotentialShape::automatic, 0.8),
+                      rq = solve(rectangle(), 32, PotentialShape::quadratic, 0.8);
   EXPECT_EQ(ra.frequencies[0].added_mass, rq.frequencies[0].added_mass);
   EXPECT_EQ(ra.frequencies[0].exciting, rq.frequencies[0].exciting);
-  EXPECT_NE(ra.summary.method.find("quadratic on the straight pieces (32 segments)"), std::string::npos) << ra.summary.method;
+  EXPECT_NE(ra.summary.method.find("quadratic on each segment (automatic"), std::string::npos) << ra.summary.method;
 
   // Hard chine: bottom z = -1 to y = 0.8, side y = 1 - 0.2 z^2 (68 degrees at the chine).
   std::vector<Vector2d> p{{0.0, -1.0}};
@@ -448,21 +450,26 @@ TEST(Frank, AutomaticShapeFollowsThePiecesOfTheContour) {
     p.emplace_back(1.0 - 0.2 * z * z, z);
   }
   const Section chine = make_section(p, "hard chine");
-  const SectionResult h32 = solve(chine, 32, PotentialShape::automatic), h64 = solve(chine, 64, PotentialShape::automatic);
-  const std::string& m = h32.summary.method;
-  const std::size_t at = m.find("quadratic on the straight pieces (");
-  ASSERT_NE(at, std::string::npos) << m;
-  const int quadratic_segments = std::stoi(m.substr(at + 34));
-  std::printf("  hard chine, 32 segments: %d quadratic (the bottom)\n", quadratic_segments);
-  EXPECT_GT(quadratic_segments, 2);
-  EXPECT_LT(quadratic_segments, 30);
-  const SectionHydrodynamics& a = h32.frequencies[0];
-  const SectionHydrodynamics& b = h64.frequencies[0];
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_LT(rel(b.added_mass(k, k), a.added_mass(k, k)), 0.005) << k;
-    EXPECT_LT(rel(b.damping(k, k), a.damping(k, k)), 0.005) << k;
-    EXPECT_LT(rel(a.damping_far_field(k, k), a.damping(k, k)), 0.005) << k;
-    EXPECT_LT(std::abs(a.haskind(k) - a.exciting(k)) / std::abs(a.exciting(k)), 0.005) << k;
+  EXPECT_EQ(solve(chine, 32, PotentialShape::automatic, 0.8).frequencies[0].added_mass,
+            solve(chine, 32, PotentialShape::quadratic, 0.8).frequencies[0].added_mass);
+  // 32 -> 64 at the convergence test's frequencies (to 1.5; at 3 the heave damping, 1/26 of
+  // its value at 0.3, changes 0.83 %: the curved side's flat-segment error), Haskind to 3.
+  for (double kt : {0.3, 0.8, 1.5, 3.0}) {
+    const SectionResult h32 = solve(chine, 32, PotentialShape::automatic, kt), h64 = solve(chine, 64, PotentialShape::automatic, kt);
+    const SectionHydrodynamics& a = h32.frequencies[0];
+    const SectionHydrodynamics& b = h64.frequencies[0];
+    double worst_change = 0.0, worst_haskind = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      worst_change = std::max({worst_change, rel(b.added_mass(k, k), a.added_mass(k, k)), rel(b.damping(k, k), a.damping(k, k))});
+      EXPECT_LT(rel(a.damping_far_field(k, k), a.damping(k, k)), 0.005) << k << " at " << kt;
+      worst_haskind = std::max(worst_haskind, std::abs(a.haskind(k) - a.exciting(k)) / std::abs(a.exciting(k)));
+    }
+    std::printf("  hard chine, omega^2 T/g %.1f: 32 -> 64 worst change %.3f %%, Haskind vs direct at 32 %.4f %%\n", kt,
+                100 * worst_change, 100 * worst_haskind);
+    if (kt <= 1.5) {
+      EXPECT_LT(worst_change, 0.005) << kt;
+    }
+    EXPECT_LT(worst_haskind, 0.001) << kt;
   }
 }
 

@@ -97,7 +97,7 @@ TEST(SectionCli, QuadraticShapeOnTheRectangle) {
   {
     std::ifstream csv(a / "section_coefficients.csv");
     const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
-    EXPECT_NE(text.find("quadratic on the straight pieces (32 segments)"), std::string::npos) << text;
+    EXPECT_NE(text.find("quadratic on each segment (automatic"), std::string::npos) << text;
   }
   const auto rq = coefficient_rows(q / "section_coefficients.csv"), rc = coefficient_rows(c / "section_coefficients.csv"),
              rf = coefficient_rows(fine / "section_coefficients.csv");

@@ -236,10 +236,10 @@ enum class PotentialShape {
   /// the direct exciting force converges like the radiation forces. The potentials handed
   /// out are segment means, with their slopes (SectionPotentials).
   quadratic,
-  /// Quadratic on the straight pieces of the contour (between corners), constant on the
-  /// curved ones; the constant shape when no piece is straight (default). Each piece gets
-  /// the shape that converges best on it: a box or V section is computed as `quadratic`, a
-  /// circle or a Lewis form exactly as `constant`.
+  /// `quadratic` when a piece of the contour (between corners) is straight, `constant` when
+  /// every piece is curved (default): a box, a V or a hard-chine section is computed as
+  /// `quadratic`, a circle, a Lewis form or a round-bilge station exactly as `constant`
+  /// (where the constant shape's error partly cancels the flat segments' geometry error).
   automatic,
 };
 
@@ -281,6 +281,9 @@ class FrankSolver {
   const FrankOptions& options() const { return options_; }
   /// Points (potential) or segments (source) on the interior half waterline; 0 without.
   int waterline_points() const { return lid_count_; }
+  /// Whether the potential is quadratic on the segments (PotentialShape::quadratic, or
+  /// automatic on a contour with a straight piece).
+  bool quadratic_shape() const { return quadratic_; }
 
   /// One frequency (omega > 0, rad/s). `potentials` (optional) receives the potentials.
   /// Throws InputError for omega <= 0 or a non-deep `env` (finite depth is not implemented),
@@ -309,7 +312,7 @@ class FrankSolver {
   Segments segments_;
   int lid_count_ = 0;
   std::vector<double> lid_nodes_;
-  bool quadratic_ = false;  // the quadratic shape on some piece (PotentialShape quadratic or automatic)
+  bool quadratic_ = false;  // the quadratic shape (PotentialShape quadratic, or automatic with a straight piece)
   // Frequency-independent Rankine parts (ln r1 - ln r2) of the influence coefficients of
   // each body segment and its mirror image, for the symmetric [0] and antisymmetric [1]
   // problems, at every collocation point (body midpoints, then waterline points):
