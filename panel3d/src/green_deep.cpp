@@ -20,6 +20,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <string>
@@ -243,6 +244,10 @@ DeepPV deep_pv(double X, double Y, bool regular) {
   const double b = Y < 0.0 ? -Y : 0.0;
   const double rho = std::sqrt(X * X + b * b);
   const double inv = 1.0 / rho;
+  if (std::isnan(rho)) {  // not an octave of the table, nor a far field that would end
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan};
+  }
   if (rho >= kFarRho) {
     DeepPV r = far_field(X, b, rho);
     if (regular) {

@@ -316,6 +316,10 @@ TEST(GreenInput, RejectsNonPhysicalParameters) {
   EXPECT_EQ(make_green_function(1.0, seakeep::kDeepWater)->depth(), seakeep::kDeepWater);
   EXPECT_DOUBLE_EQ(make_green_function(1.0, 3.0)->depth(), 3.0);
   EXPECT_NEAR(make_green_function(1.0, 3.0)->wave_number() * std::tanh(3.0 * make_green_function(1.0, 3.0)->wave_number()), 1.0, 1e-14);
+  // A NaN point gives NaN, not an out-of-range table octave or an endless far-field series
+  // (review): the callers' finiteness checks then report it.
+  const auto v = DeepWaterGreen(1.0).evaluate({std::nan(""), 0.0, -1.0}, {0.0, 0.0, -1.0});
+  EXPECT_TRUE(std::isnan(v.value.real()));
 }
 
 }  // namespace
