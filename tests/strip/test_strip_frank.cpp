@@ -253,11 +253,12 @@ TEST(Frank, NoIrregularFrequencySpikesInADenseScan) {
 }
 
 // b_jj from the pressure on the body equals the radiated energy flux value within 0.5 %,
-// semicircle and triangle with 32 segments up to omega^2 T/g = 3. The rectangle's bilge
-// corner makes the pressure near it harder to integrate, and its heave damping and force fall
-// to 1/30 of their peak by omega^2 T/g = 1.5 and 1/300 by 3: with 32 segments the heave
-// force differs by 0.7 % at 1.5 and 2 % at 3 (b33: 3 % at 3), a discretisation error falling
-// like 1/N^2, so the rectangle runs with 64 segments to 1.5 and 128 beyond.
+// semicircle, triangle and rectangle with 32 segments up to omega^2 T/g = 3. The rectangle's
+// heave damping and force fall to 1/30 of their peak by omega^2 T/g = 1.5 and 1/300 by 3,
+// and its bilge corner makes the pressure near it hard to integrate: with the constant shape
+// the heave force differed by 0.7 % at 1.5 and 2 % at 3 at 32 segments (b33: 3 % at 3), and
+// the test needed 64 and 128 segments; the default's quadratic shape on this straight-sided
+// section gives 0.045 % at 32.
 struct EnergyCase {
   Section s;
   int segments;
@@ -265,8 +266,7 @@ struct EnergyCase {
 };
 std::vector<EnergyCase> energy_cases() {
   const std::vector<double> all = {0.1, 0.3, 0.6, 1.0, 1.5, 2.0, 3.0};
-  return {{semicircle(), 32, all}, {triangle(), 32, all}, {rectangle(), 64, {0.1, 0.3, 0.6, 1.0, 1.5}},
-          {rectangle(), 128, {2.0, 3.0}}};
+  return {{semicircle(), 32, all}, {triangle(), 32, all}, {rectangle(), 32, all}};
 }
 
 TEST(Frank, DampingEqualsRadiatedWaveEnergy) {
