@@ -1,6 +1,5 @@
 #include "seakeep/common/spectra.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -9,9 +8,22 @@
 #include <gtest/gtest.h>
 
 #include "seakeep/common/errors.hpp"
+#include "seakeep/common/interpolation.hpp"
 
 using namespace seakeep;
 constexpr double pi = std::numbers::pi;
+
+namespace {
+
+// A smooth |H|^2 with a hump at 0.9 rad/s on count + 1 frequencies from `first` by `step`.
+void humped_rao(double first, double step, int count, std::vector<double>& omega, std::vector<double>& h2) {
+  for (int i = 0; i <= count; ++i) {
+    omega.push_back(first + step * i);
+    h2.push_back(std::exp(-std::pow(omega.back() - 0.9, 2)) + 0.1);
+  }
+}
+
+}  // namespace
 
 TEST(Spectra, AreaIsHsSquaredOverSixteen) {
   for (SpectrumKind kind : {SpectrumKind::bretschneider, SpectrumKind::jonswap})
@@ -70,10 +82,7 @@ TEST(Spectra, SampledSpectrumGivesTheSameStatistics) {
   Environment env;
   env.depth = 20.0;
   std::vector<double> omega, h2;
-  for (int i = 0; i <= 60; ++i) {
-    omega.push_back(0.25 + 0.05 * i);
-    h2.push_back(std::exp(-std::pow(omega.back() - 0.9, 2)) + 0.1);
-  }
+  humped_rao(0.25, 0.05, 60, omega, h2);
   const SampledSpectrum sampled = sample_spectrum(sea, omega.front(), omega.back(), env);
   // An independent quadrature: the trapezoidal rule on 200000 intervals of the point-wise
   // spectral_density and the interpolated |H|^2 (the Simpson sub-grid's 4000 intervals agree
@@ -84,10 +93,7 @@ TEST(Spectra, SampledSpectrumGivesTheSameStatistics) {
   for (int i = 0; i <= n; ++i) {
     fine[i] = omega.front() + i * h;
     k_fine[i] = wave_number(fine[i], env);
-    const auto it = std::upper_bound(omega.begin(), omega.end(), fine[i]);
-    const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - omega.begin(), 1), omega.size() - 1);
-    const double t = (fine[i] - omega[k - 1]) / (omega[k] - omega[k - 1]);
-    hs2[i] = (1 - t) * h2[k - 1] + t * h2[k];
+    hs2[i] = interpolate_clamped(omega, h2, fine[i]);
   }
   const std::vector<double> s_fine = spectral_density(sea, fine);
   auto moments = [&](double U, double beta) {
@@ -144,10 +150,7 @@ TEST(Spectra, ResponseSpectrumFromAnEvaluatedWaveSpectrum) {
   const SeaState sea{SpectrumKind::jonswap, 2.5, 8.0, 3.3, 0.0};
   const Environment env;
   std::vector<double> omega, h2;
-  for (int i = 0; i <= 40; ++i) {
-    omega.push_back(0.3 + 0.04 * i);
-    h2.push_back(std::exp(-std::pow(omega.back() - 0.9, 2)) + 0.1);
-  }
+  humped_rao(0.3, 0.04, 40, omega, h2);
   const std::vector<double> wave = spectral_density(sea, omega);
   for (double U : {0.0, 4.0})
     for (double beta : {pi, 0.6 * pi, 0.0}) {
