@@ -50,18 +50,16 @@ void subtract_product_transposed(const Eigen::Ref<const Eigen::MatrixXcd>& A,
     throw NumericalError("subtract_product_transposed: inconsistent matrix sizes");
   if (C.size() == 0 || A.cols() == 0) return;
 #ifdef SEAKEEP_HAVE_LAPACK
-  if (!use_blas) {
-    C.noalias() -= A * B.transpose();
+  if (use_blas) {
+    const int m = static_cast<int>(C.rows()), n = static_cast<int>(C.cols()), k = static_cast<int>(A.cols());
+    const int lda = static_cast<int>(A.outerStride()), ldb = static_cast<int>(B.outerStride()),
+              ldc = static_cast<int>(C.outerStride());
+    const std::complex<double> minus_one(-1.0), one(1.0);
+    zgemm_("N", "T", &m, &n, &k, &minus_one, A.data(), &lda, B.data(), &ldb, &one, C.data(), &ldc, 1, 1);
     return;
   }
-  const int m = static_cast<int>(C.rows()), n = static_cast<int>(C.cols()), k = static_cast<int>(A.cols());
-  const int lda = static_cast<int>(A.outerStride()), ldb = static_cast<int>(B.outerStride()),
-            ldc = static_cast<int>(C.outerStride());
-  const std::complex<double> minus_one(-1.0), one(1.0);
-  zgemm_("N", "T", &m, &n, &k, &minus_one, A.data(), &lda, B.data(), &ldb, &one, C.data(), &ldc, 1, 1);
-#else
-  C.noalias() -= A * B.transpose();
 #endif
+  C.noalias() -= A * B.transpose();
 }
 
 double solve_dense(Eigen::MatrixXcd& A, Eigen::MatrixXcd& B, bool use_lapack) {
