@@ -218,19 +218,19 @@ std::array<cdouble, 3> exp_moments(cdouble a, double h) {
   return {m[0] * h, m[1] * (h * h), m[2] * (h * h * h)};
 }
 
-// int_{-h}^{h} t^m d/dn ln|c(t) - w| dt (m = 0, 1, 2) over c(t) = mid + t e, n = -i e (right of
-// e): with d = (mid - w) conj(e) the kernel is Im 1/(t + d), and
-//   I0 = ln((h + d)/(-h + d)),  I1 = 2h - d I0,  I2 = -2 d h + d^2 I0  (moments of 1/(t + d)),
-// the logs principal (t + d runs along a horizontal line that misses the cut unless w is on
-// the segment: `self`, where the kernel of a flat segment is zero).
-// Re int_{-h}^{h} t ln|c(t) - w| dt over the same segment: with the antiderivative
-// (t^2 - d^2)/2 ln(t + d) - t^2/4 + d t/2 (principal log, continuous along the line),
-//   Re[(h^2 - d^2)/2 (ln(h + d) - ln(-h + d)) + d h].
+// Re int_{-h}^{h} t ln|c(t) - w| dt over the segment c(t) = mid + t e: with d = (mid - w) conj(e)
+// and the antiderivative (t^2 - d^2)/2 ln(t + d) - t^2/4 + d t/2 (principal log, continuous
+// along the line t + d),  Re[(h^2 - d^2)/2 (ln(h + d) - ln(-h + d)) + d h].
 double log_single_moment(cdouble w, cdouble mid, cdouble e, double h) {
   const cdouble d = (mid - w) * std::conj(e);
   return (0.5 * (h * h - d * d) * (std::log(h + d) - std::log(-h + d)) + d * h).real();
 }
 
+// int_{-h}^{h} t^m d/dn ln|c(t) - w| dt (m = 0, 1, 2) over the same segment, n = -i e (right of
+// e): the kernel is Im 1/(t + d), and
+//   I0 = ln((h + d)/(-h + d)),  I1 = 2h - d I0,  I2 = -2 d h + d^2 I0  (moments of 1/(t + d)),
+// the logs principal (t + d runs along a horizontal line that misses the cut unless w is on
+// the segment: `self`, where the kernel of a flat segment is zero).
 std::array<double, 3> log_double_moments(cdouble w, cdouble mid, cdouble e, double h, bool self) {
   if (self) return {0.0, 0.0, 0.0};
   const cdouble d = (mid - w) * std::conj(e);
@@ -1046,38 +1046,36 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
   out.froude_krylov(kHeave) = iwr * nk.col(kHeave).cast<cdouble>().dot(phi_inc_sym);
   out.froude_krylov(kSway) = iwr * nk.col(kSway).cast<cdouble>().dot(phi_inc_anti);
   out.froude_krylov(kRoll) = iwr * nk.col(kRoll).cast<cdouble>().dot(phi_inc_anti);
-  if (quadratic) {  // exact on the segments, as the radiation forces: e^{nu z -/+ i nu y} = e^{-i nu c}, e^{i nu conj c}
+  // Quadratic shape: phi_I integrated exactly over each segment, e^{nu z -/+ i nu y} =
+  // e^{-i nu c}, e^{i nu conj c} (the Froude-Krylov force as exact as the radiation forces).
+  Eigen::VectorXcd inc_sym_integral, inc_anti_integral;
+  if (quadratic) {
+    inc_sym_integral = kI * gw * 0.5 * (Jm.head(N) + Jp.head(N));
+    inc_anti_integral = gw * (Jp.head(N) - Jm.head(N)) / (2.0 * kI);
     Eigen::Vector3cd fk = Eigen::Vector3cd::Zero();
     for (int i = 0; i < N; ++i) {
       const double ny = segments_.normals[i].x(), nz = segments_.normals[i].y();
       const double n4 = -(mid[i].y() - z0) * ny + mid[i].x() * nz;
-      const cdouble sym = kI * gw * 0.5 * (Jm(i) + Jp(i));
-      const cdouble anti0 = gw * (Jp(i) - Jm(i)) / (2.0 * kI), anti1 = gw * (Jp12(i, 0) - Jm12(i, 0)) / (2.0 * kI);
-      fk(kHeave) += 2.0 * nz * sym;
-      fk(kSway) += 2.0 * ny * anti0;
-      fk(kRoll) += 2.0 * (n4 * anti0 + roll_rate_(i) * anti1);
+      const cdouble anti1 = gw * (Jp12(i, 0) - Jm12(i, 0)) / (2.0 * kI);
+      fk(kHeave) += 2.0 * nz * inc_sym_integral(i);
+      fk(kSway) += 2.0 * ny * inc_anti_integral(i);
+      fk(kRoll) += 2.0 * (n4 * inc_anti_integral(i) + roll_rate_(i) * anti1);
     }
     out.froude_krylov = iwr * fk;
   }
+  // The diffraction column as solved: phi_D, or phi_T for the total form (zero without it).
   Eigen::VectorXcd phi_d_sym = Eigen::VectorXcd::Zero(N), phi_d_anti = Eigen::VectorXcd::Zero(N);
-  if (total) {
-    // Total potential at the midpoints: its forces are the exciting force; the diffraction
-    // part is what the Froude-Krylov force (exact on the segments) leaves.
-    const Eigen::VectorXcd& phi_t_sym = phi_sym.col(1);
-    const Eigen::VectorXcd& phi_t_anti = phi_anti.col(2);
-    out.exciting(kHeave) = iwr * W_sym.row(kHeave).transpose().dot(phi_t_sym);
-    out.exciting(kSway) = iwr * W_anti.row(kSway).transpose().dot(phi_t_anti);
-    out.exciting(kRoll) = iwr * W_anti.row(kRoll).transpose().dot(phi_t_anti);
-    out.diffraction = out.exciting - out.froude_krylov;
-    phi_d_sym = phi_t_sym - phi_inc_sym;
-    phi_d_anti = phi_t_anti - phi_inc_anti;
-  } else if (options_.diffraction) {
+  if (options_.diffraction) {
     phi_d_sym = phi_sym.col(1);
     phi_d_anti = phi_anti.col(2);
-    out.diffraction(kHeave) = iwr * W_sym.row(kHeave).transpose().dot(phi_d_sym) ;
-    out.diffraction(kSway) = iwr * W_anti.row(kSway).transpose().dot(phi_d_anti);
-    out.diffraction(kRoll) = iwr * W_anti.row(kRoll).transpose().dot(phi_d_anti);
-    out.exciting = out.froude_krylov + out.diffraction;
+    Eigen::Vector3cd f;
+    f(kHeave) = iwr * W_sym.row(kHeave).transpose().dot(phi_d_sym);
+    f(kSway) = iwr * W_anti.row(kSway).transpose().dot(phi_d_anti);
+    f(kRoll) = iwr * W_anti.row(kRoll).transpose().dot(phi_d_anti);
+    // The total potential's forces are the exciting force, the diffraction part what the
+    // Froude-Krylov force (exact on the segments) leaves.
+    out.exciting = total ? f : out.froude_krylov + f;
+    out.diffraction = total ? f - out.froude_krylov : f;
   } else {
     out.exciting = out.haskind;
     out.diffraction = out.haskind - out.froude_krylov;
@@ -1091,8 +1089,8 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
     if (quadratic) {  // segment means of the quadratic: phi_j + b_j L_j^2 / 12, and its slope a_j
       Eigen::MatrixXcd slope, curve;
       Eigen::MatrixXcd anti(N, 3), sym(N, 2);
-      anti << psi.col(kSway), psi.col(kRoll), total ? phi_anti.col(2) : phi_d_anti;
-      sym << psi.col(kHeave), total ? phi_sym.col(1) : phi_d_sym;
+      anti << psi.col(kSway), psi.col(kRoll), phi_d_anti;
+      sym << psi.col(kHeave), phi_d_sym;
       shape_terms(1, anti, slope, curve);
       potentials->radiation_slope.col(kSway) = slope.col(0), potentials->radiation_slope.col(kRoll) = slope.col(1);
       for (int i = 0; i < N; ++i) anti.row(i) += curve.row(i) * (segments_.lengths[i] * segments_.lengths[i] / 12.0);
@@ -1103,9 +1101,8 @@ SectionHydrodynamics FrankSolver::solve(double omega, const Environment& env, Se
       phi_d_anti = anti.col(2), phi_d_sym = sym.col(1);
       if (total)  // phi_D = phi_T - phi_I, phi_I's segment means exact (the Froude-Krylov integrals)
         for (int i = 0; i < N; ++i) {
-          const double L = segments_.lengths[i];
-          phi_d_sym(i) -= kI * gw * 0.5 * (Jm(i) + Jp(i)) / L;
-          phi_d_anti(i) -= gw * (Jp(i) - Jm(i)) / (2.0 * kI) / L;
+          phi_d_sym(i) -= inc_sym_integral(i) / segments_.lengths[i];
+          phi_d_anti(i) -= inc_anti_integral(i) / segments_.lengths[i];
         }
     }
     potentials->radiation = psi;
