@@ -103,17 +103,22 @@ Timed timed_solve(const offsets::Hull& hull, const Environment& env, int target,
 }
 
 // The same LU with BLAS on one thread (what each frequency thread of a multi-frequency run
-// uses), CPU seconds.
+// uses), CPU seconds: the fastest of three (the first LU of a size in a process also pays
+// for OpenBLAS's buffers, 10-30 % more here), which makes the ratios against it the larger.
 double lu_cpu_one_thread(int n) {
-  double cpu = 0.0;
+  double best = 0.0;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    double cpu = 0.0;
 #ifdef SEAKEEP_HAVE_LAPACK
-  openblas_set_num_threads(1);
-  lu_seconds(n, true, &cpu);
-  openblas_set_num_threads(openblas_get_num_procs());
+    openblas_set_num_threads(1);
+    lu_seconds(n, true, &cpu);
+    openblas_set_num_threads(openblas_get_num_procs());
 #else
-  lu_seconds(n, false, &cpu);
+    lu_seconds(n, false, &cpu);
 #endif
-  return cpu;
+    best = repeat == 0 ? cpu : std::min(best, cpu);
+  }
+  return best;
 }
 
 }  // namespace
@@ -187,8 +192,13 @@ int main(int argc, char** argv) {
       const PanelSummary& summary = t.summary;
       const double total = t.wall, total_cpu = t.cpu;
       const int n = static_cast<int>(mesh.full_count());
-      double lu_cpu = 0.0;
-      const double lu = lu_seconds(n, true, &lu_cpu);
+      double lu = 0.0, lu_cpu = 0.0;  // the fastest of three, as in lu_cpu_one_thread
+      for (int repeat = 0; repeat < 3; ++repeat) {
+        double cpu = 0.0;
+        const double wall = lu_seconds(n, true, &cpu);
+        lu = repeat == 0 ? wall : std::min(lu, wall);
+        lu_cpu = repeat == 0 ? cpu : std::min(lu_cpu, cpu);
+      }
       std::printf("%8d %9s %9zu %10.3f %10.3f %10.3f %10.3f %10.3f %10.2f %11.3f %10.3f %9.2f\n", n,
                   symmetry ? (mesh.symmetric_x ? "x,y" : "y") : "none", summary.unknowns, summary.rankine_seconds,
                   summary.assembly_seconds, summary.solve_seconds, total, lu, total / lu, total_cpu, lu_cpu,
@@ -198,8 +208,10 @@ int main(int argc, char** argv) {
   // A run of several frequencies, as the panel command does it: one frequency per thread
   // (BLAS on one thread each), the Rankine matrices and the workspaces shared by all of
   // them. Cost per frequency = the whole run's CPU time / frequencies, against the CPU time
-  // of one single-threaded LU of the same size.
-  constexpr int kFrequencies = 8;
+  // of one single-threaded LU of the same size. 24 frequencies, as in the seed's box-barge
+  // table: what a run costs once (the Rankine matrices, each thread's first touch of its
+  // matrices) is shared as in a real run.
+  constexpr int kFrequencies = 24;
   std::vector<BodyProblem> problems;
   for (int k = 0; k < kFrequencies; ++k) {
     const double w = 0.3 + 0.6 * k / (kFrequencies - 1);  // rad/s, below the first irregular frequency
@@ -229,12 +241,12 @@ int main(int argc, char** argv) {
     std::printf("\nrankine_s: frequency-independent Rankine influence matrices (once per mesh); wave_s: the "
                 "per-frequency assembly (Rankine matrices copied in, the wave part of G over all pairs); solve_s: LU and "
                 "back-substitution of all symmetry classes, force integration; LU(N)_s: one LU of an N x N random complex "
-                "matrix, N = all panels. *_cpu_s: CPU seconds of the process (all threads), robust when the machine is "
+                "matrix, N = all panels (the fastest of three). *_cpu_s: CPU seconds of the process (all threads), robust when the machine is "
                 "shared.");
   std::printf("\ncpu_s/freq: CPU seconds of the multi-frequency run per frequency (the Rankine part shared); assembly_s/f, "
               "solve_s/f: the per-frequency wave-part assembly and solve (LU, back-substitution, forces) of one frequency "
               "thread; marginal_cpu_s: cpu_s/freq without the once-per-mesh Rankine matrices (the run's CPU minus that of "
               "the same mesh solved for no frequency: a difference of two runs, noisy on small meshes), what each further "
-              "frequency costs; LU1_cpu_s: one LU of the full size on one BLAS thread.\n");
+              "frequency costs; LU1_cpu_s: one LU of the full size on one BLAS thread (the fastest of three).\n");
   return 0;
 }

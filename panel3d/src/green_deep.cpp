@@ -304,43 +304,29 @@ double deep_pv_quadrature(double X, double Y) {
 
 namespace {
 
-template <bool Wide>
-inline detail::DeepPV deep_pv_body(double X, double Y, bool regular) {
-  using detail::DeepPV;
-  const double b = Y < 0.0 ? -Y : 0.0;
-  const double rho = std::sqrt(X * X + b * b);
-  const double inv = 1.0 / rho;
-  if (std::isnan(rho)) {  // not an octave of the table, nor a far field that would end
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    return {nan, nan, nan};
-  }
-  if (rho >= kFarRho) {
-    DeepPV r = far_field(X, b, rho);
-    if (regular) {
-      r.I += std::log(rho + b);
-      r.I_X += X * inv / (rho + b);
-      r.I_Y -= inv;
-    }
-    return r;
-  }
-  if (rho < kMinRho) {
-    const double I = -std::log(rho + b) + kLn2MinusGamma;
-    if (regular) return {kLn2MinusGamma, 0.0, I};
-    return {I, -X * inv / (rho + b), I + inv};
-  }
-  const double t = b * inv;
+// Where a pair (X, Y) with 2^-40 <= rho < 32 sits in the table.
+struct TablePosition {
+  const Octave* o;
+  std::size_t patch;  // offset of the patch's coefficients in Table::coef
+  double u, v;        // position in the patch, [-1, 1]^2
+  double rho, b, inv, t;
+};
+inline TablePosition table_position(const Table& tab, double rho, double b) {
+  const double inv = 1.0 / rho, t = b * inv;
   // Octave e = floor(log2 rho) from the exponent bits (rho >= 2^-40 is normal).
   const int e = static_cast<int>(std::bit_cast<std::uint64_t>(rho) >> 52) - 1023;
-  const Table& tab = table();
   const Octave& o = tab.octaves[e - kMinOctave];
   const double s = (rho * o.inv_lo - 1.0) * o.nr;  // position in the octave, in patches
   const int pr = std::min(static_cast<int>(s), o.nr - 1);
   const double st = t * o.nt;
   const int pt = std::min(static_cast<int>(st), o.nt - 1);
-  const double u = 2.0 * (s - pr) - 1.0;
-  const double v = 2.0 * (st - pt) - 1.0;
-  const PatchValue p =
-      eval_patch<Wide>(&tab.coef[o.offset + static_cast<std::size_t>((pr * o.nt + pt) * kN * kL)], u, v);
+  return {&o, o.offset + static_cast<std::size_t>((pr * o.nt + pt) * kN * kL), 2.0 * (s - pr) - 1.0,
+          2.0 * (st - pt) - 1.0, rho, b, inv, t};
+}
+// I and its derivatives from the patch's f, f_u, f_v.
+inline detail::DeepPV from_patch(const TablePosition& q, const PatchValue& p, double X, bool regular) {
+  const Octave& o = *q.o;
+  const double inv = q.inv, t = q.t, rho_plus_b = q.rho + q.b;
   // chain rule: u = (rho 2^{-e} - 1) nr * 2 - ..., du/drho = 2 nr 2^{-e}; dv/dt = 2 nt
   const double f_rho = p.fu * o.du_drho;
   const double f_t = p.fv * 2.0 * o.nt;
@@ -351,11 +337,87 @@ inline detail::DeepPV deep_pv_body(double X, double Y, bool regular) {
   // d/dY ln(rho - Y) = -1/rho, so the regular part's Y-derivative is I itself.
   if (o.regular != regular) {
     const double sign = regular ? 1.0 : -1.0;
-    I += sign * std::log(rho + b);
-    I_X += sign * X * inv / (rho + b);
+    I += sign * std::log(rho_plus_b);
+    I_X += sign * X * inv / rho_plus_b;
   }
-  const double full_I = regular ? I - std::log(rho + b) : I;
+  const double full_I = regular ? I - std::log(rho_plus_b) : I;
   return {I, I_X, regular ? full_I : I + inv};
+}
+
+template <bool Wide>
+inline detail::DeepPV deep_pv_body(double X, double Y, bool regular) {
+  using detail::DeepPV;
+  const double b = Y < 0.0 ? -Y : 0.0;
+  const double rho = std::sqrt(X * X + b * b);
+  if (std::isnan(rho)) {  // not an octave of the table, nor a far field that would end
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan};
+  }
+  if (rho >= kFarRho) {
+    const double inv = 1.0 / rho;
+    DeepPV r = far_field(X, b, rho);
+    if (regular) {
+      r.I += std::log(rho + b);
+      r.I_X += X * inv / (rho + b);
+      r.I_Y -= inv;
+    }
+    return r;
+  }
+  if (rho < kMinRho) {
+    const double inv = 1.0 / rho;
+    const double I = -std::log(rho + b) + kLn2MinusGamma;
+    if (regular) return {kLn2MinusGamma, 0.0, I};
+    return {I, -X * inv / (rho + b), I + inv};
+  }
+  const Table& tab = table();
+  const TablePosition q = table_position(tab, rho, b);
+  return from_patch(q, eval_patch<Wide>(&tab.coef[q.patch], q.u, q.v), X, regular);
+}
+
+// deep_pv (regular = false) for count <= kBatch pairs, in stages: the table position of
+// every pair, then the patch sums, then the chain rule. The patch sums of different pairs are
+// independent chains of loads and FMAs that the CPU overlaps; one pair at a time, each waits
+// for its own sqrt, division and Horner steps. The same operations as deep_pv_body, so the
+// same numbers. Pairs outside the table (rho < 2^-40, rho >= 32, NaN) go through deep_pv_body.
+constexpr int kBatch = 64;
+template <bool Wide>
+inline void deep_pv_batch_body(const double* X, const double* Y, int count, detail::DeepPV* out) {
+  const Table& tab = table();
+  std::array<TablePosition, kBatch> pos;
+  std::array<int, kBatch> pair;
+  int in_table = 0;
+  for (int k = 0; k < count; ++k) {
+    const double b = Y[k] < 0.0 ? -Y[k] : 0.0;
+    const double rho = std::sqrt(X[k] * X[k] + b * b);
+    if (!(rho >= kMinRho && rho < kFarRho)) {
+      out[k] = deep_pv_body<Wide>(X[k], Y[k], false);
+      continue;
+    }
+    pair[in_table] = k;
+    pos[in_table++] = table_position(tab, rho, b);
+  }
+  std::array<PatchValue, kBatch> patch;
+  for (int c = 0; c < in_table; ++c) patch[c] = eval_patch<Wide>(&tab.coef[pos[c].patch], pos[c].u, pos[c].v);
+  for (int c = 0; c < in_table; ++c) out[pair[c]] = from_patch(pos[c], patch[c], X[pair[c]], false);
+}
+
+#if SEAKEEP_WIDE_GREEN == 1
+__attribute__((target("arch=x86-64-v3"), flatten)) void deep_pv_batch_wide(const double* X, const double* Y,
+                                                                          int count, detail::DeepPV* out) {
+  deep_pv_batch_body<true>(X, Y, count, out);
+}
+#endif
+
+void deep_pv_batch(const double* X, const double* Y, int count, detail::DeepPV* out) {
+#if SEAKEEP_WIDE_GREEN == 2
+  deep_pv_batch_body<true>(X, Y, count, out);
+#else
+#if SEAKEEP_WIDE_GREEN == 1
+  static const bool wide = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (wide) return deep_pv_batch_wide(X, Y, count, out);
+#endif
+  deep_pv_batch_body<false>(X, Y, count, out);
+#endif
 }
 
 #if SEAKEEP_WIDE_GREEN == 1
@@ -413,10 +475,7 @@ struct Radial {
   cdouble value, dG_dR, dG_dz;
   double cx, cy;
 };
-Radial radial(double K, const Vector3d& x, const Vector3d& xi, bool regular) {
-  const Geometry g = geometry(x, xi);
-  const double X = K * g.R, Y = K * g.Z;
-  const detail::DeepPV pv = detail::deep_pv(X, Y, regular);
+Radial radial_from(double K, const Geometry& g, double X, double Y, const detail::DeepPV& pv) {
   const double e = std::exp(Y);
   double j0, j1;
   detail::bessel_j01(X, j0, j1);
@@ -429,6 +488,18 @@ Radial radial(double K, const Vector3d& x, const Vector3d& xi, bool regular) {
   r.cx = g.R > 0.0 ? g.dx / g.R : 0.0;
   r.cy = g.R > 0.0 ? g.dy / g.R : 0.0;
   return r;
+}
+Radial radial(double K, const Vector3d& x, const Vector3d& xi, bool regular) {
+  const Geometry g = geometry(x, xi);
+  const double X = K * g.R, Y = K * g.Z;
+  return radial_from(K, g, X, Y, detail::deep_pv(X, Y, regular));
+}
+
+// The horizontal gradient is dG/dR (dx, dy)/R at the field point and minus that at the
+// source; the vertical one is the same at both ends (G_w depends on z + zeta).
+GreenNormals dotted(const Radial& p, const Vector3d& n_xi, const Vector3d& n_x) {
+  const double h_field = p.cx * n_x.x() + p.cy * n_x.y(), h_source = -(p.cx * n_xi.x() + p.cy * n_xi.y());
+  return {p.value, p.dG_dR * h_source + p.dG_dz * n_xi.z(), p.dG_dR * h_field + p.dG_dz * n_x.z()};
 }
 
 }  // namespace
@@ -446,14 +517,37 @@ cdouble DeepWaterGreen::value(const Vector3d& x, const Vector3d& xi, WavePart pa
   return evaluate(x, xi, part).value;
 }
 
-// evaluate() dotted with the normals, without forming the gradients: the horizontal gradient
-// is dG/dR (dx, dy)/R at the field point and minus that at the source; the vertical one is the
-// same at both ends (G_w depends on z + zeta).
+// evaluate() dotted with the normals, without forming the gradients.
 GreenNormals DeepWaterGreen::normal_derivatives(const Vector3d& x, const Vector3d& xi, const Vector3d& n_xi,
                                                 const Vector3d& n_x) const {
-  const Radial p = radial(K_, x, xi, false);
-  const double h_field = p.cx * n_x.x() + p.cy * n_x.y(), h_source = -(p.cx * n_xi.x() + p.cy * n_xi.y());
-  return {p.value, p.dG_dR * h_source + p.dG_dz * n_xi.z(), p.dG_dR * h_field + p.dG_dz * n_x.z()};
+  return dotted(radial(K_, x, xi, false), n_xi, n_x);
+}
+
+// The same, for a run of field points: the PV integrals of each chunk in one deep_pv_batch
+// (the same numbers as one pair at a time).
+void DeepWaterGreen::normal_derivatives(std::span<const Vector3d> x, const Vector3d& xi, const Vector3d& n_xi,
+                                        std::span<const Vector3d> n_x, std::span<GreenNormals> out) const {
+  if (n_x.size() != x.size() || out.size() != x.size())
+    throw NumericalError("DeepWaterGreen::normal_derivatives: field points, normals and results differ in number");
+  std::array<Geometry, kBatch> g;
+  std::array<double, kBatch> X, Y;
+  std::array<detail::DeepPV, kBatch> pv;
+  for (std::size_t k0 = 0; k0 < x.size(); k0 += kBatch) {
+    const int count = static_cast<int>(std::min<std::size_t>(kBatch, x.size() - k0));
+    for (int k = 0; k < count; ++k) {
+      g[k] = geometry(x[k0 + k], xi);
+      X[k] = K_ * g[k].R, Y[k] = K_ * g[k].Z;
+    }
+    deep_pv_batch(X.data(), Y.data(), count, pv.data());
+    for (int k = 0; k < count; ++k) out[k0 + k] = dotted(radial_from(K_, g[k], X[k], Y[k], pv[k]), n_xi, n_x[k0 + k]);
+  }
+}
+
+void GreenFunction::normal_derivatives(std::span<const Vector3d> x, const Vector3d& xi, const Vector3d& n_xi,
+                                       std::span<const Vector3d> n_x, std::span<GreenNormals> out) const {
+  if (n_x.size() != x.size() || out.size() != x.size())
+    throw NumericalError("GreenFunction::normal_derivatives: field points, normals and results differ in number");
+  for (std::size_t k = 0; k < x.size(); ++k) out[k] = normal_derivatives(x[k], xi, n_xi, n_x[k]);
 }
 
 GreenNormals GreenFunction::normal_derivatives(const Vector3d& x, const Vector3d& xi, const Vector3d& n_xi,

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <span>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -233,12 +234,17 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
       near_test[m * n + j] = {Vector3d(p.centroid.x(), p.centroid.y(), -p.centroid.z()), r,
                               r * r * (1.0 - 1e-12), r * r * (1.0 + 1e-12)};
     }
+  // The field normal serves the transposed pair on the body only (lid rows: none).
+  std::vector<Vector3d> field_normals(rows, Vector3d::Zero());
+  if (on_body)
+    for (int i = 0; i < rows; ++i) field_normals[i] = g.stored[i].normal;
   std::vector<std::vector<Eigen::MatrixXcd>> Bt_thread(threads > 1 ? threads : 0);
   std::exception_ptr failure;
   std::atomic<bool> failed{false};
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
   std::array<cdouble, 4> s, d, s_t, d_t;  // per image (at most 4)
+  std::array<std::array<GreenNormals, kBlock>, 4> far;  // the block's rows against one source, per image
   std::vector<Eigen::MatrixXcd>* Bt_out = &Bt;
   int me = 0;
 #ifdef _OPENMP
@@ -278,13 +284,46 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
    try {
    const int i0 = block * kBlock;
    const int bs = std::min(kBlock, rows - i0), j0 = on_body ? i0 : 0;
+   // Every entry right of the block's diagonal tile is written below; in the tile, S_block
+   // holds i <= j and S_transposed i < j only.
    for (int c = 0; c < g.classes; ++c) {
-     S_block[c].rightCols(n - j0).setZero();
-     if (on_body) S_transposed[c].bottomRows(n - j0).setZero();
+     S_block[c].middleCols(j0, on_body ? bs : n - j0).setZero();
+     if (on_body) S_transposed[c].middleRows(j0, bs).setZero();
    }
-   for (int j = j0; j < n; ++j)
-    for (int i = i0; i < std::min(i0 + kBlock, rows); ++i) {
-      if (on_body && j < i) continue;
+   for (int j = j0; j < n; ++j) {
+    // The block's rows against source j (and its images) in one call; i <= j on the body.
+    const int i1 = on_body ? std::min(i0 + bs, j + 1) : i0 + bs;
+    for (int m = 0; m < g.images; ++m) {
+      const Panel& pj = g.image[m][j];
+      green.normal_derivatives(std::span(points).subspan(i0, i1 - i0), pj.centroid, pj.normal,
+                               std::span(field_normals).subspan(i0, i1 - i0), std::span(far[m]).first(i1 - i0));
+    }
+    if (g.images == 1) {
+      // No symmetry and no pair of this column near the free-surface image: every entry from
+      // the centroid rule, the same sums as below with one image and one class.
+      const Vector3d& xj = g.stored[j].centroid;
+      bool any_near = false;
+      for (int i = i0; i < i1; ++i)
+        any_near = any_near || near(points[i], 0, j) || (on_body && i != j && near(xj, 0, i));
+      if (!any_near) {
+        const double area_j = g.image[0][j].area;
+        Eigen::MatrixXcd &Ac = A[0], &Sb = S_block[0], &St = S_transposed[0];
+        const Eigen::MatrixXd &D0c = D0[0], &S0c = S0[0];
+        for (int i = i0; i < i1; ++i) {
+          const GreenNormals& v = far[0][i - i0];
+          const double a0 = on_body && i == j ? -D0c(i, j) + 2.0 * kPi : -D0c(i, j);
+          Ac(row_offset + i, j) = a0 - v.source_normal * area_j;
+          Sb(i - i0, j) = v.value * area_j + S0c(i, j);
+          if (on_body && i != j) {
+            const double area_i = g.stored[i].area;
+            Ac(row_offset + j, i) = -D0c(j, i) - v.field_normal * area_i;
+            St(j, i - i0) = v.value * area_i + S0c(j, i);
+          }
+        }
+        continue;
+      }
+    }
+    for (int i = i0; i < i1; ++i) {
       const Vector3d& x = points[i];
       // On the body, G_w(x_i, xi_j) = G_w(x_j, xi_i): pairs j > i of centroid-rule entries
       // give both (i, j) and (j, i) from one evaluation (reciprocity, and reflections).
@@ -293,9 +332,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
         const Panel& pj = g.image[m][j];
         const bool near_ij = near(x, m, j);
         if (!near_ij) {
-          // The field normal serves the transposed pair on the body only (lid rows: any).
-          const Vector3d& n_field = on_body ? g.stored[i].normal : pj.normal;
-          const GreenNormals v = green.normal_derivatives(x, pj.centroid, pj.normal, n_field);
+          const GreenNormals& v = far[m][i - i0];
           s[m] = v.value * pj.area;
           d[m] = v.source_normal * pj.area;
           if (both) {
@@ -339,6 +376,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
         }
       }
     }
+   }
    // B(row, :) -= sum_j S(row, j) q(j, :), in Bt's transposed layout.
    for (int c = 0; c < g.classes; ++c) {
      detail::subtract_product_transposed(qt[c].middleCols(j0, n - j0), S_block[c].block(0, j0, bs, n - j0),

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -260,6 +261,61 @@ TEST(GreenIdentities, NormalDerivativesAreTheGradientsDotted) {
       EXPECT_LT(std::abs(d.value - v.value), 1e-14 * std::abs(v.value)) << x.transpose() << " / " << xi.transpose();
       EXPECT_LT(std::abs(d.source_normal - source), 1e-13 * scale) << x.transpose() << " / " << xi.transpose();
       EXPECT_LT(std::abs(d.field_normal - field), 1e-13 * scale) << x.transpose() << " / " << xi.transpose();
+    }
+  }
+}
+
+// The batched form (one source against a run of field points, what the assembly calls)
+// gives the one-pair numbers exactly: the deep-water batch runs the same operations in
+// stages. Field points spread over every region of the deep-water evaluation: rho = K r1
+// below 2^-40, in every octave of the table (regular and not), beyond 32 (far field), on
+// the vertical axis and at z = 0; 150 points, so a batch spans several internal chunks.
+TEST(GreenIdentities, BatchedNormalDerivativesEqualOnePairAtATime) {
+  const DeepWaterGreen deep(0.7), deep_low(0.01);
+  const FiniteDepthGreen fin(0.7, 3.0);
+  const Vector3d n_xi = Vector3d(0.3, -0.8, 0.5).normalized();
+  for (const Vector3d& xi : {Vector3d(0.4, -0.3, -0.2), Vector3d(0.4, -0.3, 0.0)}) {
+    std::vector<Vector3d> x, n_x;
+    for (int k = 0; k < 150; ++k) {
+      const double r = std::pow(10.0, -13.0 + 16.0 * k / 149.0);  // 1e-13 .. 1e3 m from the source
+      const double angle = 0.7 * k, dip = (k % 5) / 4.0;           // dip 1: straight down
+      Vector3d p = xi + r * Vector3d(std::cos(angle) * (1 - dip), std::sin(angle) * (1 - dip), -dip);
+      if (k % 7 == 3) p.z() = 0.0;                  // on the free surface
+      if (k % 11 == 5) p.head<2>() = xi.head<2>();  // on the vertical axis, R = 0
+      if (p.z() + xi.z() == 0.0 && p.head<2>() == xi.head<2>()) continue;  // G_w infinite there
+      x.push_back(p);
+      n_x.push_back(Vector3d(std::sin(k), std::cos(2.0 * k), 0.5).normalized());
+    }
+    for (const GreenFunction* g : {static_cast<const GreenFunction*>(&deep),
+                                   static_cast<const GreenFunction*>(&deep_low), static_cast<const GreenFunction*>(&fin)}) {
+      // finite depth (the default loop): the points above its bottom
+      const std::size_t count = g == &fin ? 40 : x.size();
+      const std::span<const Vector3d> xs = std::span<const Vector3d>(x).first(count),
+                                      ns = std::span<const Vector3d>(n_x).first(count);
+      std::vector<GreenNormals> batch(count);
+      g->normal_derivatives(xs, xi, n_xi, ns, batch);
+      for (std::size_t k = 0; k < count; ++k) {
+        const GreenNormals one = g->normal_derivatives(x[k], xi, n_xi, n_x[k]);
+        ASSERT_TRUE(std::isfinite(std::abs(one.value)) && std::isfinite(std::abs(one.field_normal)));
+        // Equal to rounding: the compiler may contract a * b + c into an FMA differently in
+        // the two inlined copies of the far-field sums (measured: exactly equal in the table,
+        // 1 ulp apart beyond rho = 32).
+        const double scale = std::abs(one.source_normal) + std::abs(one.field_normal);
+        EXPECT_LE(std::abs(batch[k].value - one.value), 4e-16 * std::abs(one.value))
+            << "K = " << g->frequency_parameter() << ", point " << x[k].transpose();
+        EXPECT_LE(std::abs(batch[k].source_normal - one.source_normal), 4e-16 * scale)
+            << "K = " << g->frequency_parameter() << ", point " << x[k].transpose();
+        EXPECT_LE(std::abs(batch[k].field_normal - one.field_normal), 4e-16 * scale)
+            << "K = " << g->frequency_parameter() << ", point " << x[k].transpose();
+        const double rho = g->frequency_parameter() * std::hypot((x[k] - xi).head<2>().norm(), x[k].z() + xi.z());
+        if (g != &fin && rho < 32.0) {
+          EXPECT_EQ(batch[k].value, one.value) << "in the table, point " << k;
+          EXPECT_EQ(batch[k].source_normal, one.source_normal) << "in the table, point " << k;
+          EXPECT_EQ(batch[k].field_normal, one.field_normal) << "in the table, point " << k;
+        }
+      }
+      std::vector<GreenNormals> short_out(count - 1);
+      EXPECT_THROW(g->normal_derivatives(xs, xi, n_xi, ns, short_out), seakeep::NumericalError);
     }
   }
 }

@@ -51,6 +51,7 @@
 // Accuracy and cost are measured in tests/panel3d/test_green.cpp (against an mpmath table,
 // scripts/green_reference.py) and bench/bench_green.cpp; docs/green-function.md summarises.
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -100,6 +101,12 @@ class GreenFunction {
   /// with the normals, or a faster path that never forms the gradients.
   virtual GreenNormals normal_derivatives(const Vector3d& x, const Vector3d& xi, const Vector3d& n_xi,
                                           const Vector3d& n_x) const;
+  /// The same for one source point xi against field points x[k] with normals n_x[k], into
+  /// out[k] (all three of one size; throws NumericalError otherwise). The default calls the
+  /// one-pair form; DeepWaterGreen evaluates the pairs in stages, which is faster and gives
+  /// the same numbers.
+  virtual void normal_derivatives(std::span<const Vector3d> x, const Vector3d& xi, const Vector3d& n_xi,
+                                  std::span<const Vector3d> n_x, std::span<GreenNormals> out) const;
   /// The singular part S = -2K ln(K (r1 - (z+zeta))) (finite depth: plus 1/r2) and its
   /// gradients: what WavePart::regular removes.
   GreenValue singular_part(const Vector3d& x, const Vector3d& xi) const;
@@ -131,6 +138,8 @@ class DeepWaterGreen final : public GreenFunction {
                 WavePart part = WavePart::full) const override;
   GreenNormals normal_derivatives(const Vector3d& x, const Vector3d& xi, const Vector3d& n_xi,
                                   const Vector3d& n_x) const override;
+  void normal_derivatives(std::span<const Vector3d> x, const Vector3d& xi, const Vector3d& n_xi,
+                          std::span<const Vector3d> n_x, std::span<GreenNormals> out) const override;
   double wave_number() const override { return K_; }
 };
 
