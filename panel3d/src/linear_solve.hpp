@@ -9,8 +9,9 @@ namespace seakeep::panel3d::detail {
 
 /// Solves A X = B in place of B (square A: LU with partial pivoting; taller A: least
 /// squares by Householder QR). A is destroyed. Returns the reciprocal condition estimate
-/// (1-norm; of R for least squares). Throws NumericalError on a singular matrix.
-double solve_dense(Eigen::MatrixXcd& A, Eigen::MatrixXcd& B, bool use_lapack);
+/// (1-norm; of R for least squares). Throws NumericalError on a singular matrix. A may be a
+/// block of a taller matrix (its leading dimension is A.outerStride()).
+double solve_dense(Eigen::Ref<Eigen::MatrixXcd> A, Eigen::MatrixXcd& B, bool use_lapack);
 
 /// Whether the LAPACK path was compiled in.
 bool lapack_available();
@@ -25,5 +26,8 @@ void set_blas_threads(int threads);
 void subtract_product_transposed(const Eigen::Ref<const Eigen::MatrixXcd>& A,
                                  const Eigen::Ref<const Eigen::MatrixXcd>& B, Eigen::Ref<Eigen::MatrixXcd> C,
                                  bool use_blas = true);
+/// C -= A B, the same way.
+void subtract_product(const Eigen::Ref<const Eigen::MatrixXcd>& A, const Eigen::Ref<const Eigen::MatrixXcd>& B,
+                      Eigen::Ref<Eigen::MatrixXcd> C, bool use_blas = true);
 
 }  // namespace seakeep::panel3d::detail

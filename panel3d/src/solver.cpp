@@ -31,6 +31,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr double kPi = std::numbers::pi;
+// The influence matrices are stored with this many spare rows (leading dimension rows + 8): the
+// assembly writes and reads them along rows too (the transposed pairs), and with a leading
+// dimension of a power of two (1024, 2048, ... panels) every element of such a row falls in
+// the same cache set. Their views are the first `rows` rows.
+constexpr int kSpareRows = 8;
 
 // Parity class c (bit 0: odd in y, bit 1: odd in x); character of image m in class c.
 double character(int c, int m) {
@@ -89,7 +94,8 @@ struct Geometry {
   std::vector<Vector3d> lid_points;            // stored lid centroids
   std::vector<Panel> full;                     // all panels, image-major: index m * N + j
   double longest_edge = 0.0;
-  // Rankine parts per class: S = int (1/r + s/r1), D = int d/dn (1/r + s/r1).
+  // Rankine parts per class: S = int (1/r + s/r1), D = int d/dn (1/r + s/r1); rows + kSpareRows
+  // rows stored, the first rows used (rankine(), below).
   std::vector<Eigen::MatrixXd> S0, D0, S0_lid, D0_lid;
   // The mirror planes of image m (bit 1: y, bit 2: x), the images in the order of
   // Mesh::full_panels() (stored, x-mirror, y-mirrors of both): `full` and every per-panel
@@ -135,7 +141,7 @@ Geometry make_geometry(const Mesh& mesh, const PanelOptions& o) {
     D.resize(g.classes);
     for (int c = 0; c < g.classes; ++c)
       for (Eigen::MatrixXd* m : {&S[c], &D[c]}) {
-        m->resize(rows, n);
+        m->resize(rows + kSpareRows, n);
         detail::prefer_huge_pages(m->data(), sizeof(double) * m->size());
         m->setZero();
       }
@@ -179,6 +185,9 @@ Geometry make_geometry(const Mesh& mesh, const PanelOptions& o) {
   return g;
 }
 
+// The rows in use of a matrix stored with kSpareRows spare rows.
+auto used(const Eigen::MatrixXd& m) { return m.topRows(m.rows() - kSpareRows); }
+
 // Adds the wave part G_w to S and D (per class), rows at `points`. (Eigen's dot() conjugates
 // its first argument: the real normal always goes first.)
 // Writes the system of each class directly: A(row, j) = [2 pi delta] - D0(i, j) - D_w(i, j) and
@@ -197,7 +206,9 @@ constexpr int kBlock = 64;
 // Per-thread blocks of S, kept from one frequency to the next (no allocation or page faults
 // per frequency).
 struct WaveScratch {
-  std::vector<Eigen::MatrixXcd> S_block, S_transposed;  // per class: kBlock x n, n x kBlock
+  // per class, kBlock x n each: S(i, j) of the block's rows i at (i - i0, j), and S(j, i) of the
+  // transposed pairs at (i - i0, j) too (contiguous along the block, like S_block)
+  std::vector<Eigen::MatrixXcd> S_block, S_transposed;
 };
 void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOptions& o,
                    const std::vector<Vector3d>& points, bool on_body, int row_offset,
@@ -217,7 +228,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
     w.S_transposed.resize(g.classes);
     for (int c = 0; c < g.classes; ++c) {
       if (w.S_block[c].rows() != kBlock || w.S_block[c].cols() != n) w.S_block[c].resize(kBlock, n);
-      if (w.S_transposed[c].rows() != n || w.S_transposed[c].cols() != kBlock) w.S_transposed[c].resize(n, kBlock);
+      if (w.S_transposed[c].rows() != kBlock || w.S_transposed[c].cols() != n) w.S_transposed[c].resize(kBlock, n);
     }
   }
   // The near-field test |x - image of centroid| < gauss_ratio * radius per (image, panel),
@@ -288,7 +299,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
    // holds i <= j and S_transposed i < j only.
    for (int c = 0; c < g.classes; ++c) {
      S_block[c].middleCols(j0, on_body ? bs : n - j0).setZero();
-     if (on_body) S_transposed[c].middleRows(j0, bs).setZero();
+     if (on_body) S_transposed[c].middleCols(j0, bs).setZero();
    }
    for (int j = j0; j < n; ++j) {
     // The block's rows against source j (and its images) in one call; i <= j on the body.
@@ -317,7 +328,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
           if (on_body && i != j) {
             const double area_i = g.stored[i].area;
             Ac(row_offset + j, i) = -D0c(j, i) - v.field_normal * area_i;
-            St(j, i - i0) = v.value * area_i + S0c(j, i);
+            St(i - i0, j) = v.value * area_i + S0c(j, i);
           }
         }
         continue;
@@ -372,7 +383,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
         S_block[c](i - i0, j) = ss + S0[c](i, j);
         if (both) {
           A[c](row_offset + j, i) = -D0[c](j, i) - dt;
-          S_transposed[c](j, i - i0) = st + S0[c](j, i);
+          S_transposed[c](i - i0, j) = st + S0[c](j, i);
         }
       }
     }
@@ -382,8 +393,8 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
      detail::subtract_product_transposed(qt[c].middleCols(j0, n - j0), S_block[c].block(0, j0, bs, n - j0),
                                          (*Bt_out)[c].middleCols(row_offset + i0, bs), o.use_lapack);
      if (on_body)
-       detail::subtract_product_transposed(qt[c].middleCols(i0, bs), S_transposed[c].block(j0, 0, n - j0, bs),
-                                           (*Bt_out)[c].middleCols(j0, n - j0), o.use_lapack);
+       detail::subtract_product(qt[c].middleCols(i0, bs), S_transposed[c].block(0, j0, bs, n - j0),
+                                (*Bt_out)[c].middleCols(j0, n - j0), o.use_lapack);
    }
    } catch (...) {
 #pragma omp critical(wave_part_failure)
@@ -515,24 +526,24 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
       qc /= static_cast<double>(g.images);
       qt[c] = qc.transpose();
       // The Rankine part: A = 2 pi I - D0 (body rows), -D0 (lid rows); B = -S0 q.
-      A[c].resize(rows, n);
+      A[c].resize(rows + kSpareRows, n);  // the first rows used
       detail::prefer_huge_pages(A[c].data(), sizeof(cdouble) * A[c].size());
       if (waves) {  // A and B with the Rankine parts, all of them in add_wave_part
         Bt[c].setZero(n_rhs, rows);
         continue;
       }
-      A[c].topRows(n) = -g.D0[c].cast<cdouble>();
+      A[c].topRows(n) = -used(g.D0[c]).cast<cdouble>();
       A[c].topRows(n).diagonal().array() += 2.0 * kPi;
-      if (n_lid > 0) A[c].bottomRows(n_lid) = -g.D0_lid[c].cast<cdouble>();
+      if (n_lid > 0) A[c].middleRows(n, n_lid) = -used(g.D0_lid[c]).cast<cdouble>();
       // S0 is real: one real product with [Re q, Im q] reads it once.
       Eigen::MatrixXd q_re_im(n, 2 * n_rhs);
       q_re_im << qc.real(), qc.imag();
       Bt[c].resize(n_rhs, rows);
-      Eigen::MatrixXd b = -(g.S0[c] * q_re_im);
+      Eigen::MatrixXd b = -(used(g.S0[c]) * q_re_im);
       Bt[c].leftCols(n).real() = b.leftCols(n_rhs).transpose();
       Bt[c].leftCols(n).imag() = b.rightCols(n_rhs).transpose();
       if (n_lid > 0) {
-        b = -(g.S0_lid[c] * q_re_im);
+        b = -(used(g.S0_lid[c]) * q_re_im);
         Bt[c].rightCols(n_lid).real() = b.leftCols(n_rhs).transpose();
         Bt[c].rightCols(n_lid).imag() = b.rightCols(n_rhs).transpose();
       }
@@ -557,7 +568,7 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
       B = Bt[c].transpose();
       double rcond = 0.0;
       try {
-        rcond = detail::solve_dense(A[c], B, o.use_lapack);
+        rcond = detail::solve_dense(A[c].topRows(rows), B, o.use_lapack);
       } catch (const NumericalError& e) {
         throw NumericalError(std::string(e.what()) + " at omega_e = " + format_number(problem.omega_e) + " rad/s");
       }
