@@ -475,10 +475,8 @@ struct Radial {
   cdouble value, dG_dR, dG_dz;
   double cx, cy;
 };
-Radial radial_from(double K, const Geometry& g, double X, double Y, const detail::DeepPV& pv) {
-  const double e = std::exp(Y);
-  double j0, j1;
-  detail::bessel_j01(X, j0, j1);
+// From the PV integral, e = e^Y and J0(X), J1(X).
+Radial radial_from(double K, const Geometry& g, const detail::DeepPV& pv, double e, double j0, double j1) {
   const double twoK = 2.0 * K;
   // G_w = 2K [I - i pi e^Y J0(X)];  d/dX (e^Y J0) = -e^Y J1,  d/dY = e^Y J0
   Radial r;
@@ -492,7 +490,9 @@ Radial radial_from(double K, const Geometry& g, double X, double Y, const detail
 Radial radial(double K, const Vector3d& x, const Vector3d& xi, bool regular) {
   const Geometry g = geometry(x, xi);
   const double X = K * g.R, Y = K * g.Z;
-  return radial_from(K, g, X, Y, detail::deep_pv(X, Y, regular));
+  double j0, j1;
+  detail::bessel_j01(X, j0, j1);
+  return radial_from(K, g, detail::deep_pv(X, Y, regular), std::exp(Y), j0, j1);
 }
 
 // The horizontal gradient is dG/dR (dx, dy)/R at the field point and minus that at the
@@ -530,7 +530,7 @@ void DeepWaterGreen::normal_derivatives(std::span<const Vector3d> x, const Vecto
   if (n_x.size() != x.size() || out.size() != x.size())
     throw NumericalError("DeepWaterGreen::normal_derivatives: field points, normals and results differ in number");
   std::array<Geometry, kBatch> g;
-  std::array<double, kBatch> X, Y;
+  std::array<double, kBatch> X, Y, e, j0, j1;
   std::array<detail::DeepPV, kBatch> pv;
   for (std::size_t k0 = 0; k0 < x.size(); k0 += kBatch) {
     const int count = static_cast<int>(std::min<std::size_t>(kBatch, x.size() - k0));
@@ -539,7 +539,10 @@ void DeepWaterGreen::normal_derivatives(std::span<const Vector3d> x, const Vecto
       X[k] = K_ * g[k].R, Y[k] = K_ * g[k].Z;
     }
     deep_pv_batch(X.data(), Y.data(), count, pv.data());
-    for (int k = 0; k < count; ++k) out[k0 + k] = dotted(radial_from(K_, g[k], X[k], Y[k], pv[k]), n_xi, n_x[k0 + k]);
+    for (int k = 0; k < count; ++k) e[k] = std::exp(Y[k]);
+    for (int k = 0; k < count; ++k) detail::bessel_j01(X[k], j0[k], j1[k]);
+    for (int k = 0; k < count; ++k)
+      out[k0 + k] = dotted(radial_from(K_, g[k], pv[k], e[k], j0[k], j1[k]), n_xi, n_x[k0 + k]);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -203,6 +204,56 @@ auto used(const Eigen::MatrixXd& m) { return m.topRows(m.rows() - kSpareRows); }
 // (row on the lid), so A needs no locks; the rows of B are accumulated by every block that
 // meets them (transposed pairs), so each thread adds into its own copy of Bt, summed at the end.
 constexpr int kBlock = 64;
+
+// The pairs that take the 2 x 2 Gauss rule on G_w: field point x within gauss_ratio panel
+// radii of the free-surface image of source panel j (image m), decided on the squared
+// distance unless within 1e-12 of the bound. Frequency-independent, so built once per solve,
+// with a flag per (block of kBlock rows, source j) telling whether any of its pairs is near
+// (on the body also the transposed pairs, x_j against the images of the block's panels):
+// the assembly tests single pairs only in the few columns that have one.
+class NearPairs {
+ public:
+  NearPairs(const Geometry& g, const PanelOptions& o, const std::vector<Vector3d>& points, bool on_body)
+      : n_(static_cast<int>(g.stored.size())), test_(static_cast<std::size_t>(g.images) * n_) {
+    for (int m = 0; m < g.images; ++m)
+      for (int j = 0; j < n_; ++j) {
+        const Panel& p = g.image[m][j];
+        const double r = o.gauss_ratio * p.radius;
+        test_[m * n_ + j] = {Vector3d(p.centroid.x(), p.centroid.y(), -p.centroid.z()), r, r * r * (1.0 - 1e-12),
+                             r * r * (1.0 + 1e-12)};
+      }
+    const int rows = static_cast<int>(points.size()), blocks = (rows + kBlock - 1) / kBlock;
+    column_.assign(static_cast<std::size_t>(blocks) * n_, 0);
+    for (int block = 0; block < blocks; ++block) {
+      const int i0 = block * kBlock, i_end = std::min(i0 + kBlock, rows);
+      for (int j = on_body ? i0 : 0; j < n_; ++j) {
+        bool any = false;
+        for (int m = 0; m < g.images && !any; ++m)
+          for (int i = i0; i < (on_body ? std::min(i_end, j + 1) : i_end) && !any; ++i)
+            any = near(points[i], m, j) || (on_body && i != j && near(g.stored[j].centroid, m, i));
+        column_[static_cast<std::size_t>(block) * n_ + j] = any;
+      }
+    }
+  }
+  bool near(const Vector3d& x, int m, int j) const {
+    const Test& t = test_[m * n_ + j];
+    const double d2 = (x - t.image).squaredNorm();
+    if (d2 < t.r2_lo) return true;
+    if (d2 > t.r2_hi) return false;
+    return std::sqrt(d2) < t.r;  // = (x - image).norm() < r
+  }
+  bool column_has_near(int block, int j) const { return column_[static_cast<std::size_t>(block) * n_ + j] != 0; }
+
+ private:
+  struct Test {
+    Vector3d image;
+    double r, r2_lo, r2_hi;
+  };
+  int n_;
+  std::vector<Test> test_;             // [m * n + j]
+  std::vector<std::uint8_t> column_;  // [block * n + j]
+};
+
 // Per-thread blocks of S, kept from one frequency to the next (no allocation or page faults
 // per frequency).
 struct WaveScratch {
@@ -211,7 +262,7 @@ struct WaveScratch {
   std::vector<Eigen::MatrixXcd> S_block, S_transposed;
 };
 void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOptions& o,
-                   const std::vector<Vector3d>& points, bool on_body, int row_offset,
+                   const std::vector<Vector3d>& points, const NearPairs& near_pairs, bool on_body, int row_offset,
                    const std::vector<Eigen::MatrixXd>& S0, const std::vector<Eigen::MatrixXd>& D0,
                    std::vector<Eigen::MatrixXcd>& A,
                    std::vector<Eigen::MatrixXcd>& Bt, const std::vector<Eigen::MatrixXcd>& qt, int threads,
@@ -231,20 +282,6 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
       if (w.S_transposed[c].rows() != kBlock || w.S_transposed[c].cols() != n) w.S_transposed[c].resize(kBlock, n);
     }
   }
-  // The near-field test |x - image of centroid| < gauss_ratio * radius per (image, panel),
-  // decided on the squared distance (no sqrt) unless it is within 1e-12 of the bound.
-  struct NearTest {
-    Vector3d image;
-    double r, r2_lo, r2_hi;
-  };
-  std::vector<NearTest> near_test(static_cast<std::size_t>(g.images) * n);
-  for (int m = 0; m < g.images; ++m)
-    for (int j = 0; j < n; ++j) {
-      const Panel& p = g.image[m][j];
-      const double r = o.gauss_ratio * p.radius;
-      near_test[m * n + j] = {Vector3d(p.centroid.x(), p.centroid.y(), -p.centroid.z()), r,
-                              r * r * (1.0 - 1e-12), r * r * (1.0 + 1e-12)};
-    }
   // The field normal serves the transposed pair on the body only (lid rows: none).
   std::vector<Vector3d> field_normals(rows, Vector3d::Zero());
   if (on_body)
@@ -272,13 +309,8 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
     Bt_out = &mine;
   }
 #endif
-  auto near = [&](const Vector3d& x, int m, int j) {
-    const NearTest& t = near_test[m * n + j];
-    const double d2 = (x - t.image).squaredNorm();
-    if (d2 < t.r2_lo) return true;
-    if (d2 > t.r2_hi) return false;
-    return std::sqrt(d2) < t.r;  // = (x - image).norm() < r
-  };
+  bool column_near = false;  // whether the current (block, j) has a near pair at all
+  auto near = [&](const Vector3d& x, int m, int j) { return column_near && near_pairs.near(x, m, j); };
   auto integrate = [&](const Vector3d& x, int m, int j, cdouble& value, cdouble& dipole) {
     const Panel& p = g.image[m][j];
     value = 0.0;
@@ -309,30 +341,25 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
       green.normal_derivatives(std::span(points).subspan(i0, i1 - i0), pj.centroid, pj.normal,
                                std::span(field_normals).subspan(i0, i1 - i0), std::span(far[m]).first(i1 - i0));
     }
-    if (g.images == 1) {
+    column_near = near_pairs.column_has_near(block, j);
+    if (g.images == 1 && !column_near) {
       // No symmetry and no pair of this column near the free-surface image: every entry from
       // the centroid rule, the same sums as below with one image and one class.
-      const Vector3d& xj = g.stored[j].centroid;
-      bool any_near = false;
-      for (int i = i0; i < i1; ++i)
-        any_near = any_near || near(points[i], 0, j) || (on_body && i != j && near(xj, 0, i));
-      if (!any_near) {
-        const double area_j = g.image[0][j].area;
-        Eigen::MatrixXcd &Ac = A[0], &Sb = S_block[0], &St = S_transposed[0];
-        const Eigen::MatrixXd &D0c = D0[0], &S0c = S0[0];
-        for (int i = i0; i < i1; ++i) {
-          const GreenNormals& v = far[0][i - i0];
-          const double a0 = on_body && i == j ? -D0c(i, j) + 2.0 * kPi : -D0c(i, j);
-          Ac(row_offset + i, j) = a0 - v.source_normal * area_j;
-          Sb(i - i0, j) = v.value * area_j + S0c(i, j);
-          if (on_body && i != j) {
-            const double area_i = g.stored[i].area;
-            Ac(row_offset + j, i) = -D0c(j, i) - v.field_normal * area_i;
-            St(i - i0, j) = v.value * area_i + S0c(j, i);
-          }
+      const double area_j = g.image[0][j].area;
+      Eigen::MatrixXcd &Ac = A[0], &Sb = S_block[0], &St = S_transposed[0];
+      const Eigen::MatrixXd &D0c = D0[0], &S0c = S0[0];
+      for (int i = i0; i < i1; ++i) {
+        const GreenNormals& v = far[0][i - i0];
+        const double a0 = on_body && i == j ? -D0c(i, j) + 2.0 * kPi : -D0c(i, j);
+        Ac(row_offset + i, j) = a0 - v.source_normal * area_j;
+        Sb(i - i0, j) = v.value * area_j + S0c(i, j);
+        if (on_body && i != j) {
+          const double area_i = g.stored[i].area;
+          Ac(row_offset + j, i) = -D0c(j, i) - v.field_normal * area_i;
+          St(i - i0, j) = v.value * area_i + S0c(j, i);
         }
-        continue;
       }
+      continue;
     }
     for (int i = i0; i < i1; ++i) {
       const Vector3d& x = points[i];
@@ -484,6 +511,7 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
   const auto start = Clock::now();
   std::vector<Vector3d> centroids;
   for (const Panel& p : g.stored) centroids.push_back(p.centroid);
+  const NearPairs near_body(g, o, centroids, true), near_lid(g, o, g.lid_points, false);
 
   std::exception_ptr failure;  // exceptions must not leave the parallel region
 #pragma omp parallel num_threads(threads)
@@ -553,10 +581,10 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
       green = make_green_function(K, env.depth);
       // add_wave_part's threads call BLAS themselves: on one BLAS thread each
       if (threads == 1) detail::set_blas_threads(1);
-      add_wave_part(g, *green, o, centroids, true, 0, g.S0, g.D0, A, Bt, qt, assembly_threads, scratch);
+      add_wave_part(g, *green, o, centroids, near_body, true, 0, g.S0, g.D0, A, Bt, qt, assembly_threads, scratch);
       if (n_lid > 0)
-        add_wave_part(g, *green, o, g.lid_points, false, n, g.S0_lid, g.D0_lid, A, Bt, qt, assembly_threads,
-                      scratch);
+        add_wave_part(g, *green, o, g.lid_points, near_lid, false, n, g.S0_lid, g.D0_lid, A, Bt, qt,
+                      assembly_threads, scratch);
       if (threads == 1) detail::set_blas_threads(0);
     }
     assembly_time[q] = seconds_since(ta);
