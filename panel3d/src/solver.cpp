@@ -650,7 +650,8 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
     //   H_j(theta) = int (n_j - phi_j d/dn) E dS,  E = exp(K z + i K (x cos theta + y sin theta)),
     //   B_jj = rho w K / (4 pi) int |H_j|^2 dtheta   (energy flux; Newman 1977 sec. 6.18).
     if (env.deep_water() && o.free_surface == FreeSurface::waves) {
-      const int n_theta = 72;
+      constexpr int n_theta = 72;
+      static_assert(n_theta % 2 == 0);
       // Per panel, once: e^{K z} dS and n_j (the angle only turns the horizontal phase).
       const std::size_t n_full = g.full.size();
       std::vector<double> decay(n_full);
@@ -659,19 +660,28 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
         decay[p] = std::exp(K * g.full[p].centroid.z()) * g.full[p].area;
         normals[p] = generalized_normal(g.full[p]);
       }
-      for (int t = 0; t < n_theta; ++t) {
+      // theta and theta + pi together: the horizontal phase changes sign, E becomes its
+      // conjugate times e^{K z} dS, and the horizontal part of dE/dn its negative.
+      for (int t = 0; t < n_theta / 2; ++t) {
         const double theta = 2.0 * kPi * t / n_theta;
         const double c = std::cos(theta), s = std::sin(theta);
-        Vector6cd H = Vector6cd::Zero();
+        Vector6cd H = Vector6cd::Zero(), H_opposite = Vector6cd::Zero();
         for (std::size_t p = 0; p < n_full; ++p) {
           const Panel& panel = g.full[p];
           const Vector3d& x = panel.centroid;
           const double phase = K * (x.x() * c + x.y() * s);
-          const cdouble E = decay[p] * cdouble(std::cos(phase), std::sin(phase));  // E dS
-          const cdouble dE = E * cdouble(K * panel.normal.z(), K * (panel.normal.x() * c + panel.normal.y() * s));
-          for (int j = 0; j < 6; ++j) H(j) += normals[p](j) * E - phi_full(static_cast<Eigen::Index>(p), j) * dE;
+          const double cos_phase = std::cos(phase), sin_phase = std::sin(phase);
+          const cdouble E = decay[p] * cdouble(cos_phase, sin_phase);  // E dS
+          const cdouble E_opposite = decay[p] * cdouble(cos_phase, -sin_phase);
+          const double vertical = K * panel.normal.z(), horizontal = K * (panel.normal.x() * c + panel.normal.y() * s);
+          const cdouble dE = E * cdouble(vertical, horizontal), dE_opposite = E_opposite * cdouble(vertical, -horizontal);
+          for (int j = 0; j < 6; ++j) {
+            const cdouble phi = phi_full(static_cast<Eigen::Index>(p), j);
+            H(j) += normals[p](j) * E - phi * dE;
+            H_opposite(j) += normals[p](j) * E_opposite - phi * dE_opposite;
+          }
         }
-        for (int j = 0; j < 6; ++j) sol.kochin_damping(j) += std::norm(H(j)) * 2.0 * kPi / n_theta;
+        for (int j = 0; j < 6; ++j) sol.kochin_damping(j) += (std::norm(H(j)) + std::norm(H_opposite(j))) * 2.0 * kPi / n_theta;
       }
       sol.kochin_damping *= rho * w * K / (4.0 * kPi);
     }
