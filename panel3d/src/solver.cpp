@@ -204,6 +204,9 @@ auto used(const Eigen::MatrixXd& m) { return m.topRows(m.rows() - kSpareRows); }
 // (row on the lid), so A needs no locks; the rows of B are accumulated by every block that
 // meets them (transposed pairs), so each thread adds into its own copy of Bt, summed at the end.
 constexpr int kBlock = 64;
+// Sources per chunk of a block's S: its scratch (2 x 64 x 256 complex, 512 KB) stays in the
+// cache between being written and being applied to q; n columns at once did not.
+constexpr int kChunk = 256;
 
 // The pairs that take the 2 x 2 Gauss rule on G_w: field point x within gauss_ratio panel
 // radii of the free-surface image of source panel j (image m), decided on the squared
@@ -257,8 +260,9 @@ class NearPairs {
 // Per-thread blocks of S, kept from one frequency to the next (no allocation or page faults
 // per frequency).
 struct WaveScratch {
-  // per class, kBlock x n each: S(i, j) of the block's rows i at (i - i0, j), and S(j, i) of the
-  // transposed pairs at (i - i0, j) too (contiguous along the block, like S_block)
+  // per class, kBlock x kChunk each, for the chunk of sources j0 <= j < j0 + kChunk: S(i, j)
+  // of the block's rows i at (i - i0, j - j0), and S(j, i) of the transposed pairs at the
+  // same place (contiguous along the block, like S_block)
   std::vector<Eigen::MatrixXcd> S_block, S_transposed;
 };
 void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOptions& o,
@@ -278,8 +282,8 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
     w.S_block.resize(g.classes);
     w.S_transposed.resize(g.classes);
     for (int c = 0; c < g.classes; ++c) {
-      if (w.S_block[c].rows() != kBlock || w.S_block[c].cols() != n) w.S_block[c].resize(kBlock, n);
-      if (w.S_transposed[c].rows() != kBlock || w.S_transposed[c].cols() != n) w.S_transposed[c].resize(kBlock, n);
+      w.S_block[c].resize(kBlock, kChunk);
+      w.S_transposed[c].resize(kBlock, kChunk);
     }
   }
   // The field normal serves the transposed pair on the body only (lid rows: none).
@@ -327,13 +331,16 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
    try {
    const int i0 = block * kBlock;
    const int bs = std::min(kBlock, rows - i0), j0 = on_body ? i0 : 0;
-   // Every entry right of the block's diagonal tile is written below; in the tile, S_block
-   // holds i <= j and S_transposed i < j only.
-   for (int c = 0; c < g.classes; ++c) {
-     S_block[c].middleCols(j0, on_body ? bs : n - j0).setZero();
-     if (on_body) S_transposed[c].middleCols(j0, bs).setZero();
-   }
-   for (int j = j0; j < n; ++j) {
+   for (int c0 = j0; c0 < n; c0 += kChunk) {
+   const int c1 = std::min(n, c0 + kChunk);
+   // Every entry right of the block's diagonal tile is written below; in the tile (in the
+   // first chunk), S_block holds i <= j and S_transposed i < j only.
+   if (on_body && c0 == j0)
+     for (int c = 0; c < g.classes; ++c) {
+       S_block[c].leftCols(bs).setZero();
+       S_transposed[c].leftCols(bs).setZero();
+     }
+   for (int j = c0; j < c1; ++j) {
     // The block's rows against source j (and its images) in one call; i <= j on the body.
     const int i1 = on_body ? std::min(i0 + bs, j + 1) : i0 + bs;
     for (int m = 0; m < g.images; ++m) {
@@ -352,11 +359,11 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
         const GreenNormals& v = far[0][i - i0];
         const double a0 = on_body && i == j ? -D0c(i, j) + 2.0 * kPi : -D0c(i, j);
         Ac(row_offset + i, j) = a0 - v.source_normal * area_j;
-        Sb(i - i0, j) = v.value * area_j + S0c(i, j);
+        Sb(i - i0, j - c0) = v.value * area_j + S0c(i, j);
         if (on_body && i != j) {
           const double area_i = g.stored[i].area;
           Ac(row_offset + j, i) = -D0c(j, i) - v.field_normal * area_i;
-          St(i - i0, j) = v.value * area_i + S0c(j, i);
+          St(i - i0, j - c0) = v.value * area_i + S0c(j, i);
         }
       }
       continue;
@@ -407,21 +414,22 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
         // (-D0 + 2 pi) - D_w on the diagonal, -D0 - D_w elsewhere
         const double a0 = on_body && i == j ? -D0[c](i, j) + 2.0 * kPi : -D0[c](i, j);
         A[c](row_offset + i, j) = a0 - dd;
-        S_block[c](i - i0, j) = ss + S0[c](i, j);
+        S_block[c](i - i0, j - c0) = ss + S0[c](i, j);
         if (both) {
           A[c](row_offset + j, i) = -D0[c](j, i) - dt;
-          S_transposed[c](i - i0, j) = st + S0[c](j, i);
+          S_transposed[c](i - i0, j - c0) = st + S0[c](j, i);
         }
       }
     }
    }
-   // B(row, :) -= sum_j S(row, j) q(j, :), in Bt's transposed layout.
+   // B(row, :) -= sum_j S(row, j) q(j, :), in Bt's transposed layout, for this chunk's j.
    for (int c = 0; c < g.classes; ++c) {
-     detail::subtract_product_transposed(qt[c].middleCols(j0, n - j0), S_block[c].block(0, j0, bs, n - j0),
+     detail::subtract_product_transposed(qt[c].middleCols(c0, c1 - c0), S_block[c].topLeftCorner(bs, c1 - c0),
                                          (*Bt_out)[c].middleCols(row_offset + i0, bs), o.use_lapack);
      if (on_body)
-       detail::subtract_product(qt[c].middleCols(i0, bs), S_transposed[c].block(0, j0, bs, n - j0),
-                                (*Bt_out)[c].middleCols(j0, n - j0), o.use_lapack);
+       detail::subtract_product(qt[c].middleCols(i0, bs), S_transposed[c].topLeftCorner(bs, c1 - c0),
+                                (*Bt_out)[c].middleCols(c0, c1 - c0), o.use_lapack);
+   }
    }
    } catch (...) {
 #pragma omp critical(wave_part_failure)
