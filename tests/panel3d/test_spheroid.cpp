@@ -311,3 +311,73 @@ TEST(Spheroid, WigleyEndEffectAtInfiniteFrequency) {
   EXPECT_LT(r55[1], p_hi);
   EXPECT_LT(r55[1], r33[1]);  // the larger end effect in pitch
 }
+
+// Where along the body the spheroid's 3-D effect sits, K -> inf, a/b = 10 (the modified
+// Wigley's L/B). On the body surface Lamb's potentials are the strip theory's ones times a
+// constant (translation: phi = k2 W z against the half circle's W z; rotation about y: a
+// constant times x z against -x z's half-circle potential), and n3 dS is the sectional n3 dl
+// dx, so every section carries the same fraction of its strip-theory added mass: k2 = 0.960 in
+// heave, and in pitch k' (1 + b^2/a^2) = 0.892 up to the z n1 part of n5 (of order b^2/a^2 near
+// the ends). Integrated over each column of panels (both halves, both sides), the panel
+// method's sectional A33 and A55 against rho pi r^2/2 and x^2 rho pi r^2/2 integrated over the
+// same x: the ratio is flat along the body, the same at midship as near the ends, so no
+// choice of "away from the ends" brings strip theory's pitch within 10 % of the exact 3-D
+// value of a body this slender (tests/panel3d/test_wigley_sections.cpp: the same for the
+// modified Wigley at finite frequency). Measured with 2560 panels: heave 0.9598-0.9599 in every
+// column to |x| = 0.8 a, pitch 0.8886-0.8921 from |x| = 0.1 a to 0.8 a (strip 12.1-12.5 % above).
+TEST(Spheroid, ThreeDimensionalEffectIsAlongTheWholeBody) {
+  const double b = 1.0, a = 10.0;
+  const int n_long = 64, n_girth = 10;
+  const Mesh mesh = spheroid_mesh(a, b, n_long, n_girth);
+  PanelOptions o = limit(FreeSurface::infinite_frequency);
+  o.keep_potentials = true;
+  const FrequencySolution s = solve_one(mesh, o);
+  const std::vector<Panel> full = mesh.full_panels();
+  ASSERT_EQ(static_cast<std::size_t>(s.radiation_potential.rows()), full.size());
+  // per longitudinal index of the stored quarter (t = 0 at the tip, pi/2 at midship)
+  std::vector<double> a33(n_long, 0.0), a55(n_long, 0.0);
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    const Panel& p = full[k];
+    const int column = static_cast<int>(k % mesh.panels.size()) / n_girth;
+    const double n3 = p.normal.z(), n5 = p.centroid.z() * p.normal.x() - p.centroid.x() * p.normal.z();
+    a33[column] += -kRho * (s.radiation_potential(static_cast<Eigen::Index>(k), 2) * n3).real() * p.area;
+    a55[column] += -kRho * (s.radiation_potential(static_cast<Eigen::Index>(k), 4) * n5).real() * p.area;
+  }
+  const Lamb l = lamb(a, b);
+  const double heave_exact = l.k2, pitch_exact = l.kp * (1.0 + b * b / (a * a));
+  std::printf("half spheroid a/b = 10, K -> inf, %zu panels: sectional panel / strip (Lamb: heave k2 = %.4f, "
+              "pitch k'(1 + b^2/a^2) = %.4f)\n", full.size(), heave_exact, pitch_exact);
+  std::printf("  %8s %8s %8s\n", "|x|/a", "heave", "pitch");
+  double sum33 = 0.0, sum55 = 0.0, strip33 = 0.0, strip55 = 0.0;
+  double mid_lo = 1e9, mid_hi = -1e9;
+  for (int i = 0; i < n_long; ++i) {
+    // column i spans t in [t0, t1], x = a cos t: both halves of the body
+    const double x_hi = a * std::cos(0.5 * kPi * i / n_long), x_lo = a * std::cos(0.5 * kPi * (i + 1) / n_long);
+    auto F0 = [&](double x) { return b * b * (x - x * x * x / (3 * a * a)); };                          // int r^2
+    auto F2 = [&](double x) { return b * b * (x * x * x / 3 - x * x * x * x * x / (5 * a * a)); };  // int x^2 r^2
+    const double s33 = 2.0 * kRho * kPi / 2.0 * (F0(x_hi) - F0(x_lo));
+    const double s55 = 2.0 * kRho * kPi / 2.0 * (F2(x_hi) - F2(x_lo));
+    sum33 += a33[i], sum55 += a55[i], strip33 += s33, strip55 += s55;
+    const double mid = 0.5 * (x_lo + x_hi) / a, r33 = a33[i] / s33, r55 = a55[i] / s55;
+    if (i % 4 == 0 || i == n_long - 1) std::printf("  %8.3f %8.4f %8.4f\n", mid, r33, r55);
+    // Away from the tips (|x| <= 0.8 a); pitch from |x| = 0.1 a: nearer midship a column's
+    // moment weights x^2 by the panels' centroids against the exact integral of x^2 over the
+    // column (0.015 a^2 against 0.020 a^2 in the column at midship), not physics.
+    if (mid <= 0.8) {
+      EXPECT_NEAR(r33, heave_exact, 0.005 * heave_exact) << "|x|/a = " << mid;
+    }
+    if (mid <= 0.8 && mid >= 0.1) {
+      EXPECT_NEAR(r55, pitch_exact, 0.005 * pitch_exact) << "|x|/a = " << mid;
+      if (mid <= 0.5) mid_lo = std::min(mid_lo, r55), mid_hi = std::max(mid_hi, r55);
+    }
+  }
+  std::printf("  0.1 a <= |x| <= a/2: pitch %.4f .. %.4f; whole body: heave %.4f, pitch %.4f\n", mid_lo, mid_hi,
+              sum33 / strip33, sum55 / strip55);
+  // The columns add up to the solver's coefficients, and the whole body to Lamb.
+  EXPECT_NEAR(sum33, s.added_mass(2, 2), 1e-9 * sum33);
+  EXPECT_NEAR(sum55, s.added_mass(4, 4), 1e-9 * sum55);
+  EXPECT_NEAR(sum55 / strip55, pitch_exact, 0.0025 * pitch_exact);
+  // Strip theory's pitch sections exceed the exact 3-D ones by more than 10 % in the middle
+  // of the body too: the effect is not confined to the ends.
+  EXPECT_LT(mid_hi, 1.0 / 1.1);
+}
