@@ -3,11 +3,15 @@
 // a realistic mix of panel-centroid pairs: points on the wetted surface of a 100 x 20 x 8 m box,
 // at wave numbers from long waves (K = 0.005/m) to short ones (K = 0.5/m), and the error against
 // the slow quadrature evaluation (deep water; finite depth: see tests/panel3d/test_green.cpp).
+// The last two columns: G_w and both normal derivatives (what the panel assembly asks for),
+// one pair at a time and as one call per source against runs of 64 field points (the
+// assembly's row blocks; deep water evaluates the run in stages).
 #include <algorithm>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "seakeep/common/conventions.hpp"
@@ -52,7 +56,13 @@ int main() {
     for (int j = 0; j < n; j += 4) pairs.emplace_back(pts[i], pts[j] + Vector3d(1e-3, 0, 0));
   std::printf("wave part G_w of the free-surface Green function: %zu pairs on a 100 x 20 x 8 m box\n",
               pairs.size());
-  std::printf("%-28s %10s %12s %14s %12s\n", "case", "K (1/m)", "value ns", "value+grad ns", "max rel err");
+  // the normals' runs: every point against each fourth point as source, 64 field points a call
+  std::vector<Vector3d> normals(n);
+  for (int i = 0; i < n; ++i)
+    normals[i] = Vector3d(std::sin(1.3 * i), std::cos(0.7 * i), std::sin(0.3 * i) - 0.5).normalized();
+  const std::size_t runs_pairs = static_cast<std::size_t>(n) * (n / 4);
+  std::printf("%-28s %10s %12s %14s %12s %14s %14s\n", "case", "K (1/m)", "value ns", "value+grad ns", "max rel err",
+              "normals 1 ns", "normals run ns");
   for (const double depth : {kDeepWater, 200.0, 20.0}) {
     for (const double K : {0.005, 0.05, 0.5}) {
       const auto green = make_green_function(K, depth);
@@ -63,6 +73,22 @@ int main() {
       });
       const double tg = time_ns(reps, pairs.size(), [&] {
         for (const auto& [x, xi] : pairs) sink += green->evaluate(x, xi).grad_field.z();
+      });
+      std::vector<GreenNormals> out(64);
+      const double tn = time_ns(reps, runs_pairs, [&] {
+        for (int j = 0; j < n; j += 4)
+          for (int i = 0; i < n; ++i) {
+            const GreenNormals v = green->normal_derivatives(pts[i], pts[j] + Vector3d(1e-3, 0, 0), normals[j], normals[i]);
+            sink += v.source_normal;
+          }
+      });
+      const double tr = time_ns(reps, runs_pairs, [&] {
+        for (int j = 0; j < n; j += 4)
+          for (int i0 = 0; i0 < n; i0 += 64) {
+            green->normal_derivatives(std::span<const Vector3d>(pts).subspan(i0, 64), pts[j] + Vector3d(1e-3, 0, 0),
+                                      normals[j], std::span<const Vector3d>(normals).subspan(i0, 64), out);
+            sink += out[0].source_normal;
+          }
       });
       // accuracy on a subset
       double err = 0.0;
@@ -80,8 +106,8 @@ int main() {
       }
       char name[64];
       std::snprintf(name, sizeof name, std::isinf(depth) ? "deep water" : "finite depth h = %g m", depth);
-      if (std::isinf(depth)) std::printf("%-28s %10.3g %12.1f %14.1f %12.1e\n", name, K, tv, tg, err);
-      else std::printf("%-28s %10.3g %12.1f %14.1f %12s\n", name, K, tv, tg, "(tests)");
+      if (std::isinf(depth)) std::printf("%-28s %10.3g %12.1f %14.1f %12.1e %14.1f %14.1f\n", name, K, tv, tg, err, tn, tr);
+      else std::printf("%-28s %10.3g %12.1f %14.1f %12s %14.1f %14.1f\n", name, K, tv, tg, "(tests)", tn, tr);
       if (std::abs(sink) < 0) std::printf("%g\n", sink.real());
     }
   }
