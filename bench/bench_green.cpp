@@ -85,8 +85,10 @@ int main() {
       const double tr = time_ns(reps, runs_pairs, [&] {
         for (int j = 0; j < n; j += 4)
           for (int i0 = 0; i0 < n; i0 += 64) {
-            green->normal_derivatives(std::span<const Vector3d>(pts).subspan(i0, 64), pts[j] + Vector3d(1e-3, 0, 0),
-                                      normals[j], std::span<const Vector3d>(normals).subspan(i0, 64), out);
+            const std::size_t run = std::min<std::size_t>(64, n - i0);
+            green->normal_derivatives(std::span<const Vector3d>(pts).subspan(i0, run), pts[j] + Vector3d(1e-3, 0, 0),
+                                      normals[j], std::span<const Vector3d>(normals).subspan(i0, run),
+                                      std::span<GreenNormals>(out).first(run));
             sink += out[0].source_normal;
           }
       });

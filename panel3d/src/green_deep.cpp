@@ -349,7 +349,7 @@ inline detail::DeepPV deep_pv_body(double X, double Y, bool regular) {
   using detail::DeepPV;
   const double b = Y < 0.0 ? -Y : 0.0;
   const double rho = std::sqrt(X * X + b * b);
-  if (std::isnan(rho)) {  // not an octave of the table, nor a far field that would end
+  if (!std::isfinite(rho)) {  // not an octave of the table, nor a far field that would end
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan, nan};
   }
@@ -378,7 +378,9 @@ inline detail::DeepPV deep_pv_body(double X, double Y, bool regular) {
 // every pair, then the patch sums, then the chain rule. The patch sums of different pairs are
 // independent chains of loads and FMAs that the CPU overlaps; one pair at a time, each waits
 // for its own sqrt, division and Horner steps. The same operations as deep_pv_body, so the
-// same numbers. Pairs outside the table (rho < 2^-40, rho >= 32, NaN) go through deep_pv_body.
+// same numbers in the table; pairs outside it (rho < 2^-40, rho >= 32, not finite) go through
+// deep_pv_body, where the compiler may contract the far-field sums into FMAs differently
+// (1e-16 relative).
 constexpr int kBatch = 64;
 template <bool Wide>
 inline void deep_pv_batch_body(const double* X, const double* Y, int count, detail::DeepPV* out) {
@@ -524,7 +526,7 @@ GreenNormals DeepWaterGreen::normal_derivatives(const Vector3d& x, const Vector3
 }
 
 // The same, for a run of field points: the PV integrals of each chunk in one deep_pv_batch
-// (the same numbers as one pair at a time).
+// (the one-pair numbers: bit for bit in the table, to rounding beyond rho = 32).
 void DeepWaterGreen::normal_derivatives(std::span<const Vector3d> x, const Vector3d& xi, const Vector3d& n_xi,
                                         std::span<const Vector3d> n_x, std::span<GreenNormals> out) const {
   if (n_x.size() != x.size() || out.size() != x.size())

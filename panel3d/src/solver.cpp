@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <span>
 
 #ifdef _OPENMP
@@ -193,8 +194,9 @@ auto used(const Eigen::MatrixXd& m) { return m.topRows(m.rows() - kSpareRows); }
 // its first argument: the real normal always goes first.)
 // Writes the system of each class directly: A(row, j) = [2 pi delta] - D0(i, j) - D_w(i, j) and
 // B(row, :) -= S(i, j) q(j, :), B held transposed (Bt, n_rhs x rows). S = S0 + S_w is kept only for
-// the current block of rows (and, on the body, its transposed pairs) and applied to q as one
-// matrix product per block: a complex axpy of n_rhs per pair cost as much as G_w itself.
+// the current block of rows (and, on the body, its transposed pairs), for kChunk sources at a
+// time, and applied to q as two matrix products per chunk: a complex axpy of n_rhs per pair
+// cost as much as G_w itself.
 //
 // The Rankine parts of the same rows (per class) come in here: A is written once (no copy of
 // D0 into A before), and B starts at zero (no separate product S0 q).
@@ -296,14 +298,16 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
   std::array<cdouble, 4> s, d, s_t, d_t;  // per image (at most 4)
-  std::array<std::array<GreenNormals, kBlock>, 4> far;  // the block's rows against one source, per image
+  // G_w of the block's rows against one source at its centroid, per image (unused where a pair
+  // is near and takes the Gauss rule)
+  std::array<std::array<GreenNormals, kBlock>, 4> centroid_rule;
   std::vector<Eigen::MatrixXcd>* Bt_out = &Bt;
   int me = 0;
 #ifdef _OPENMP
   if (threads > 1) me = omp_get_thread_num();
 #endif
-  // S of the block's rows (block row, column j) and of the transposed pairs (row j, block
-  // column), per class.
+  // S of the block's rows and of the transposed pairs, (block row, j - c0) in the current chunk
+  // of sources, per class.
   std::vector<Eigen::MatrixXcd>& S_block = scratch[me].S_block;
   std::vector<Eigen::MatrixXcd>& S_transposed = scratch[me].S_transposed;
 #ifdef _OPENMP
@@ -346,7 +350,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
     for (int m = 0; m < g.images; ++m) {
       const Panel& pj = g.image[m][j];
       green.normal_derivatives(std::span(points).subspan(i0, i1 - i0), pj.centroid, pj.normal,
-                               std::span(field_normals).subspan(i0, i1 - i0), std::span(far[m]).first(i1 - i0));
+                               std::span(field_normals).subspan(i0, i1 - i0), std::span(centroid_rule[m]).first(i1 - i0));
     }
     column_near = near_pairs.column_has_near(block, j);
     if (g.images == 1 && !column_near) {
@@ -356,7 +360,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
       Eigen::MatrixXcd &Ac = A[0], &Sb = S_block[0], &St = S_transposed[0];
       const Eigen::MatrixXd &D0c = D0[0], &S0c = S0[0];
       for (int i = i0; i < i1; ++i) {
-        const GreenNormals& v = far[0][i - i0];
+        const GreenNormals& v = centroid_rule[0][i - i0];
         const double a0 = on_body && i == j ? -D0c(i, j) + 2.0 * kPi : -D0c(i, j);
         Ac(row_offset + i, j) = a0 - v.source_normal * area_j;
         Sb(i - i0, j - c0) = v.value * area_j + S0c(i, j);
@@ -377,7 +381,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
         const Panel& pj = g.image[m][j];
         const bool near_ij = near(x, m, j);
         if (!near_ij) {
-          const GreenNormals& v = far[m][i - i0];
+          const GreenNormals& v = centroid_rule[m][i - i0];
           s[m] = v.value * pj.area;
           d[m] = v.source_normal * pj.area;
           if (both) {
@@ -519,7 +523,11 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
   const auto start = Clock::now();
   std::vector<Vector3d> centroids;
   for (const Panel& p : g.stored) centroids.push_back(p.centroid);
-  const NearPairs near_body(g, o, centroids, true), near_lid(g, o, g.lid_points, false);
+  std::optional<NearPairs> near_body, near_lid;  // only the wave part needs them
+  if (o.free_surface == FreeSurface::waves) {
+    near_body.emplace(g, o, centroids, true);
+    near_lid.emplace(g, o, g.lid_points, false);
+  }
 
   std::exception_ptr failure;  // exceptions must not leave the parallel region
 #pragma omp parallel num_threads(threads)
@@ -589,9 +597,9 @@ std::vector<FrequencySolution> solve_problems(const Mesh& mesh, const Environmen
       green = make_green_function(K, env.depth);
       // add_wave_part's threads call BLAS themselves: on one BLAS thread each
       if (threads == 1) detail::set_blas_threads(1);
-      add_wave_part(g, *green, o, centroids, near_body, true, 0, g.S0, g.D0, A, Bt, qt, assembly_threads, scratch);
+      add_wave_part(g, *green, o, centroids, *near_body, true, 0, g.S0, g.D0, A, Bt, qt, assembly_threads, scratch);
       if (n_lid > 0)
-        add_wave_part(g, *green, o, g.lid_points, near_lid, false, n, g.S0_lid, g.D0_lid, A, Bt, qt,
+        add_wave_part(g, *green, o, g.lid_points, *near_lid, false, n, g.S0_lid, g.D0_lid, A, Bt, qt,
                       assembly_threads, scratch);
       if (threads == 1) detail::set_blas_threads(0);
     }

@@ -288,26 +288,29 @@ TEST(GreenIdentities, BatchedNormalDerivativesEqualOnePairAtATime) {
     }
     for (const GreenFunction* g : {static_cast<const GreenFunction*>(&deep),
                                    static_cast<const GreenFunction*>(&deep_low), static_cast<const GreenFunction*>(&fin)}) {
-      // finite depth (the default loop): the points above its bottom
-      const std::size_t count = g == &fin ? 40 : x.size();
-      const std::span<const Vector3d> xs = std::span<const Vector3d>(x).first(count),
-                                      ns = std::span<const Vector3d>(n_x).first(count);
+      // finite depth (the default loop, h = 3 m): the points above z = -2.9 m, R up to 1 km
+      std::vector<Vector3d> x_used, n_used;
+      for (std::size_t k = 0; k < x.size(); ++k)
+        if (g != &fin || x[k].z() > -2.9) x_used.push_back(x[k]), n_used.push_back(n_x[k]);
+      const std::size_t count = x_used.size();
+      const std::span<const Vector3d> xs = x_used, ns = n_used;
       std::vector<GreenNormals> batch(count);
       g->normal_derivatives(xs, xi, n_xi, ns, batch);
       for (std::size_t k = 0; k < count; ++k) {
-        const GreenNormals one = g->normal_derivatives(x[k], xi, n_xi, n_x[k]);
+        const GreenNormals one = g->normal_derivatives(x_used[k], xi, n_xi, n_used[k]);
         ASSERT_TRUE(std::isfinite(std::abs(one.value)) && std::isfinite(std::abs(one.field_normal)));
         // Equal to rounding: the compiler may contract a * b + c into an FMA differently in
         // the two inlined copies of the far-field sums (measured: exactly equal in the table,
         // 1 ulp apart beyond rho = 32).
         const double scale = std::abs(one.source_normal) + std::abs(one.field_normal);
         EXPECT_LE(std::abs(batch[k].value - one.value), 4e-16 * std::abs(one.value))
-            << "K = " << g->frequency_parameter() << ", point " << x[k].transpose();
+            << "K = " << g->frequency_parameter() << ", point " << x_used[k].transpose();
         EXPECT_LE(std::abs(batch[k].source_normal - one.source_normal), 4e-16 * scale)
-            << "K = " << g->frequency_parameter() << ", point " << x[k].transpose();
+            << "K = " << g->frequency_parameter() << ", point " << x_used[k].transpose();
         EXPECT_LE(std::abs(batch[k].field_normal - one.field_normal), 4e-16 * scale)
-            << "K = " << g->frequency_parameter() << ", point " << x[k].transpose();
-        const double rho = g->frequency_parameter() * std::hypot((x[k] - xi).head<2>().norm(), x[k].z() + xi.z());
+            << "K = " << g->frequency_parameter() << ", point " << x_used[k].transpose();
+        const double rho =
+            g->frequency_parameter() * std::hypot((x_used[k] - xi).head<2>().norm(), x_used[k].z() + xi.z());
         if (g != &fin && rho < 32.0) {
           EXPECT_EQ(batch[k].value, one.value) << "in the table, point " << k;
           EXPECT_EQ(batch[k].source_normal, one.source_normal) << "in the table, point " << k;

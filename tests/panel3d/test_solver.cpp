@@ -156,6 +156,45 @@ TEST(Solver, HandedOutPotentialsFollowFullPanels) {
   EXPECT_GT(a.added_mass(4, 4), 0.0);
 }
 
+// The assembly without symmetry has a direct path for the source columns with no pair near a
+// free-surface image, in chunks of 256 sources, for body and lid rows. Against the same body
+// solved with its two symmetry planes (the general path, by parity classes): 716 body panels
+// (several chunks, a partial last block of 64 rows) and their lid rows, one frequency with
+// waves. The same discretisation, so the coefficients and forces agree to the solves' rounding.
+TEST(Solver, FullAssemblyWithLidAgreesWithSymmetry) {
+  MeshOptions mo;
+  mo.target_panels = 700;
+  mo.lid = true;
+  const Mesh quarter = mesh_hull(offsets::box_barge(4.0, 1.0, 0.5, 1.0), mo);
+  ASSERT_TRUE(quarter.symmetric_x && quarter.symmetric_y);
+  ASSERT_FALSE(quarter.lid.empty());
+  Mesh full = quarter;
+  full.panels = quarter.full_panels();
+  full.lid = quarter.full_lid();
+  full.symmetric_x = full.symmetric_y = false;
+  ASSERT_GT(full.panels.size(), 2u * 256u);  // three chunks of sources, the last partial
+  ASSERT_NE(full.panels.size() % 64, 0u);    // a partial last block of rows
+  const PanelOptions o = limit(FreeSurface::waves, true);
+  const FrequencySolution a = solve_one(quarter, o, 4.0), b = solve_one(full, o, 4.0);
+  const double scale_a = a.added_mass.diagonal().head<3>().cwiseAbs().maxCoeff();
+  const double scale_b = a.damping.diagonal().head<3>().cwiseAbs().maxCoeff();
+  std::printf("box 4 x 1 x 0.5 m, %zu body + %zu lid panels, omega = 4 rad/s: max |A - A_sym| %.2e, |B - B_sym| %.2e "
+              "(of %.3g, %.3g)\n", full.panels.size(), full.lid.size(), (a.added_mass - b.added_mass).cwiseAbs().maxCoeff(),
+              (a.damping - b.damping).cwiseAbs().maxCoeff(), scale_a, scale_b);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const double sa = std::sqrt(std::abs(a.added_mass(i, i) * a.added_mass(j, j))) + 1e-12 * scale_a;
+      const double sb = std::sqrt(std::abs(a.damping(i, i) * a.damping(j, j))) + 1e-12 * scale_b;
+      EXPECT_NEAR(a.added_mass(i, j), b.added_mass(i, j), 1e-8 * sa) << i << j;
+      EXPECT_NEAR(a.damping(i, j), b.damping(i, j), 1e-8 * sb) << i << j;
+    }
+  ASSERT_EQ(a.waves.size(), 1u);
+  ASSERT_EQ(b.waves.size(), 1u);
+  const double f_scale = a.waves[0].diffraction.cwiseAbs().maxCoeff();
+  EXPECT_LT((a.waves[0].diffraction - b.waves[0].diffraction).cwiseAbs().maxCoeff(), 1e-8 * f_scale);
+  EXPECT_LT((a.kochin_damping - b.kochin_damping).cwiseAbs().maxCoeff(), 1e-8 * a.kochin_damping.cwiseAbs().maxCoeff());
+}
+
 // solver = "eigen" (use_lapack false) runs without OpenBLAS, the wave-part products included,
 // and gives the LAPACK path's results to rounding (no symmetry, waves, with the lid).
 TEST(Solver, EigenAndLapackPathsAgree) {

@@ -104,7 +104,7 @@ class GreenFunction {
   /// The same for one source point xi against field points x[k] with normals n_x[k], into
   /// out[k] (all three of one size; throws NumericalError otherwise). The default calls the
   /// one-pair form; DeepWaterGreen evaluates the pairs in stages, which is faster and gives
-  /// the same numbers.
+  /// the same numbers (bit for bit in its table; to rounding, 1e-16, beyond K r1 = 32).
   virtual void normal_derivatives(std::span<const Vector3d> x, const Vector3d& xi, const Vector3d& n_xi,
                                   std::span<const Vector3d> n_x, std::span<GreenNormals> out) const;
   /// The singular part S = -2K ln(K (r1 - (z+zeta))) (finite depth: plus 1/r2) and its
