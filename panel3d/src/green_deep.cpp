@@ -504,6 +504,12 @@ GreenNormals dotted(const Radial& p, const Vector3d& n_xi, const Vector3d& n_x) 
   return {p.value, p.dG_dR * h_source + p.dG_dz * n_xi.z(), p.dG_dR * h_field + p.dG_dz * n_x.z()};
 }
 
+// A run's field points, normals and results must be as many.
+void check_run(const char* who, std::size_t points, std::size_t normals, std::size_t results) {
+  if (normals != points || results != points)
+    throw NumericalError(std::string(who) + "::normal_derivatives: field points, normals and results differ in number");
+}
+
 }  // namespace
 
 GreenValue DeepWaterGreen::evaluate(const Vector3d& x, const Vector3d& xi, WavePart part) const {
@@ -529,8 +535,7 @@ GreenNormals DeepWaterGreen::normal_derivatives(const Vector3d& x, const Vector3
 // (the one-pair numbers: bit for bit in the table, to rounding beyond rho = 32).
 void DeepWaterGreen::normal_derivatives(std::span<const Vector3d> x, const Vector3d& xi, const Vector3d& n_xi,
                                         std::span<const Vector3d> n_x, std::span<GreenNormals> out) const {
-  if (n_x.size() != x.size() || out.size() != x.size())
-    throw NumericalError("DeepWaterGreen::normal_derivatives: field points, normals and results differ in number");
+  check_run("DeepWaterGreen", x.size(), n_x.size(), out.size());
   std::array<Geometry, kBatch> g;
   std::array<double, kBatch> X, Y, e, j0, j1;
   std::array<detail::DeepPV, kBatch> pv;
@@ -550,8 +555,7 @@ void DeepWaterGreen::normal_derivatives(std::span<const Vector3d> x, const Vecto
 
 void GreenFunction::normal_derivatives(std::span<const Vector3d> x, const Vector3d& xi, const Vector3d& n_xi,
                                        std::span<const Vector3d> n_x, std::span<GreenNormals> out) const {
-  if (n_x.size() != x.size() || out.size() != x.size())
-    throw NumericalError("GreenFunction::normal_derivatives: field points, normals and results differ in number");
+  check_run("GreenFunction", x.size(), n_x.size(), out.size());
   for (std::size_t k = 0; k < x.size(); ++k) out[k] = normal_derivatives(x[k], xi, n_xi, n_x[k]);
 }
 

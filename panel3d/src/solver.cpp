@@ -317,6 +317,19 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
     Bt_out = &mine;
   }
 #endif
+  // The entries of pair (i, j) in class c: A(row, j) = [2 pi delta] - D0(i, j) - D_w, S(i, j) =
+  // S0 + S_w for the block's rows; with `both` also A(j, i) and S(j, i) (the transposed pair).
+  int i0 = 0, c0 = 0;  // the current block's first row and chunk's first source
+  auto write_pair = [&](int c, int i, int j, cdouble s_w, cdouble d_w, cdouble s_w_t, cdouble d_w_t, bool both) {
+    // (-D0 + 2 pi) - D_w on the diagonal, -D0 - D_w elsewhere
+    const double a0 = on_body && i == j ? -D0[c](i, j) + 2.0 * kPi : -D0[c](i, j);
+    A[c](row_offset + i, j) = a0 - d_w;
+    S_block[c](i - i0, j - c0) = s_w + S0[c](i, j);
+    if (both) {
+      A[c](row_offset + j, i) = -D0[c](j, i) - d_w_t;
+      S_transposed[c](i - i0, j - c0) = s_w_t + S0[c](j, i);
+    }
+  };
   bool column_near = false;  // whether the current (block, j) has a near pair at all
   auto near = [&](const Vector3d& x, int m, int j) { return column_near && near_pairs.near(x, m, j); };
   auto integrate = [&](const Vector3d& x, int m, int j, cdouble& value, cdouble& dipole) {
@@ -333,9 +346,9 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
   for (int block = 0; block < blocks; ++block) {
    if (failed.load()) continue;  // exceptions must not leave the parallel region
    try {
-   const int i0 = block * kBlock;
+   i0 = block * kBlock;
    const int bs = std::min(kBlock, rows - i0), j0 = on_body ? i0 : 0;
-   for (int c0 = j0; c0 < n; c0 += kChunk) {
+   for (c0 = j0; c0 < n; c0 += kChunk) {
    const int c1 = std::min(n, c0 + kChunk);
    // Every entry right of the block's diagonal tile is written below; in the tile (in the
    // first chunk), S_block holds i <= j and S_transposed i < j only.
@@ -355,20 +368,15 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
     column_near = near_pairs.column_has_near(block, j);
     if (g.images == 1 && !column_near) {
       // No symmetry and no pair of this column near the free-surface image: every entry from
-      // the centroid rule, the same sums as below with one image and one class.
+      // the centroid rule, the sums below with one image and one class (7 ms a frequency less
+      // at 1024 panels than going through them).
       const double area_j = g.image[0][j].area;
-      Eigen::MatrixXcd &Ac = A[0], &Sb = S_block[0], &St = S_transposed[0];
-      const Eigen::MatrixXd &D0c = D0[0], &S0c = S0[0];
       for (int i = i0; i < i1; ++i) {
         const GreenNormals& v = centroid_rule[0][i - i0];
-        const double a0 = on_body && i == j ? -D0c(i, j) + 2.0 * kPi : -D0c(i, j);
-        Ac(row_offset + i, j) = a0 - v.source_normal * area_j;
-        Sb(i - i0, j - c0) = v.value * area_j + S0c(i, j);
-        if (on_body && i != j) {
-          const double area_i = g.stored[i].area;
-          Ac(row_offset + j, i) = -D0c(j, i) - v.field_normal * area_i;
-          St(i - i0, j - c0) = v.value * area_i + S0c(j, i);
-        }
+        const bool both = on_body && i != j;
+        const double area_i = both ? g.stored[i].area : 0.0;
+        write_pair(0, i, j, v.value * area_j, v.source_normal * area_j, v.value * area_i, v.field_normal * area_i,
+                   both);
       }
       continue;
     }
@@ -415,14 +423,7 @@ void add_wave_part(const Geometry& g, const GreenFunction& green, const PanelOpt
             }
           }
         }
-        // (-D0 + 2 pi) - D_w on the diagonal, -D0 - D_w elsewhere
-        const double a0 = on_body && i == j ? -D0[c](i, j) + 2.0 * kPi : -D0[c](i, j);
-        A[c](row_offset + i, j) = a0 - dd;
-        S_block[c](i - i0, j - c0) = ss + S0[c](i, j);
-        if (both) {
-          A[c](row_offset + j, i) = -D0[c](j, i) - dt;
-          S_transposed[c](i - i0, j - c0) = st + S0[c](j, i);
-        }
+        write_pair(c, i, j, ss, dd, st, dt, both);
       }
     }
    }

@@ -120,15 +120,28 @@ TEST(Solver, SymmetryClassesGiveTheFullSolution) {
 // panels solved without symmetry, and the force integral over full_panels() against the
 // solver's own A. (The rows once came in the solver's image order, y-mirror before x-mirror:
 // the pitch potential summed over full_panels() gave A55 = 0.)
-TEST(Solver, HandedOutPotentialsFollowFullPanels) {
+// A 4 x 1 x 0.5 m box meshed at `target` panels with both symmetry planes (its stored
+// quarter), and the same panels (and lid) written out whole, without symmetry.
+namespace {
+struct QuarterAndFull {
+  Mesh quarter, full;
+};
+QuarterAndFull box_quarter_and_full(int target, bool lid) {
   MeshOptions mo;
-  mo.target_panels = 200;
-  mo.lid = false;
-  const Mesh quarter = mesh_hull(offsets::box_barge(4.0, 1.0, 0.5, 1.0), mo);
-  ASSERT_TRUE(quarter.symmetric_x && quarter.symmetric_y);
-  Mesh full = quarter;
-  full.panels = quarter.full_panels();
-  full.symmetric_x = full.symmetric_y = false;
+  mo.target_panels = target;
+  mo.lid = lid;
+  QuarterAndFull b{mesh_hull(offsets::box_barge(4.0, 1.0, 0.5, 1.0), mo), {}};
+  EXPECT_TRUE(b.quarter.symmetric_x && b.quarter.symmetric_y);
+  b.full = b.quarter;
+  b.full.panels = b.quarter.full_panels();
+  b.full.lid = b.quarter.full_lid();
+  b.full.symmetric_x = b.full.symmetric_y = false;
+  return b;
+}
+}  // namespace
+
+TEST(Solver, HandedOutPotentialsFollowFullPanels) {
+  const auto [quarter, full] = box_quarter_and_full(200, false);
   PanelOptions o = limit(FreeSurface::waves);
   o.keep_potentials = true;
   const FrequencySolution a = solve_one(quarter, o, 3.0), b = solve_one(full, o, 3.0);
@@ -158,20 +171,12 @@ TEST(Solver, HandedOutPotentialsFollowFullPanels) {
 
 // The assembly without symmetry has a direct path for the source columns with no pair near a
 // free-surface image, in chunks of 256 sources, for body and lid rows. Against the same body
-// solved with its two symmetry planes (the general path, by parity classes): 716 body panels
+// solved with its two symmetry planes (the general path, by parity classes): 712 body panels
 // (several chunks, a partial last block of 64 rows) and their lid rows, one frequency with
 // waves. The same discretisation, so the coefficients and forces agree to the solves' rounding.
 TEST(Solver, FullAssemblyWithLidAgreesWithSymmetry) {
-  MeshOptions mo;
-  mo.target_panels = 700;
-  mo.lid = true;
-  const Mesh quarter = mesh_hull(offsets::box_barge(4.0, 1.0, 0.5, 1.0), mo);
-  ASSERT_TRUE(quarter.symmetric_x && quarter.symmetric_y);
+  const auto [quarter, full] = box_quarter_and_full(700, true);
   ASSERT_FALSE(quarter.lid.empty());
-  Mesh full = quarter;
-  full.panels = quarter.full_panels();
-  full.lid = quarter.full_lid();
-  full.symmetric_x = full.symmetric_y = false;
   ASSERT_GT(full.panels.size(), 2u * 256u);  // three chunks of sources, the last partial
   ASSERT_NE(full.panels.size() % 64, 0u);    // a partial last block of rows
   const PanelOptions o = limit(FreeSurface::waves, true);
